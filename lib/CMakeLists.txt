@@ -1,5 +1,6 @@
 # The library: one source per stage of Algorithm 1, plus I/O and the composed pipeline.
 add_library(featurelines
+  src/large_buffers.cpp
   src/knn.cpp
   src/one_ring.cpp
   src/normals.cpp

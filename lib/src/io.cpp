@@ -3,6 +3,8 @@
 
 #include "featurelines/errors.h"
 
+#include "large_buffers.h"
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include <algorithm>
@@ -211,7 +213,7 @@ bool read_binary_ply_fast(const std::string& path, PointCloud& cloud) {
     return false;
   const bool normals = has[3] && has[4] && has[5];
   const std::size_t n = static_cast<std::size_t>(count);
-  std::vector<char> block(n * stride);
+  std::vector<char> block = detail::large_vector<char>(n * stride);
   in.read(block.data(), static_cast<std::streamsize>(block.size()));
   if (static_cast<std::size_t>(in.gcount()) != block.size()) return false;  // truncated
   auto value = [&](const char* record, const Property& p) -> float {
@@ -227,8 +229,12 @@ bool read_binary_ply_fast(const std::string& path, PointCloud& cloud) {
       default: { double v; std::memcpy(&v, at, 8); return static_cast<float>(v); }
     }
   };
+  detail::reserve_large(cloud.points, n);
   cloud.points.resize(n);
-  if (normals) cloud.normals.resize(n);
+  if (normals) {
+    detail::reserve_large(cloud.normals, n);
+    cloud.normals.resize(n);
+  }
   const bool plain_xyz = field[0].type == 6 && field[1].type == 6 && field[2].type == 6 &&
                          field[1].offset == field[0].offset + 4 &&
                          field[2].offset == field[0].offset + 8;

@@ -8,6 +8,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "large_buffers.h"
 #include "spatial_order.h"
 
 #include <nanoflann.hpp>
@@ -167,7 +168,7 @@ struct KeyIndex {
 /// LSD radix sort by key, 11 bits a pass, only over the bits in use; stable, so equal keys
 /// keep the index order and the layout is deterministic.
 void radix_sort(std::vector<KeyIndex>& a, int bits) {
-  std::vector<KeyIndex> b(a.size());
+  std::vector<KeyIndex> b = detail::large_vector<KeyIndex>(a.size());
   constexpr int kDigit = 11;
   constexpr std::size_t kBuckets = std::size_t(1) << kDigit;
   std::vector<std::size_t> count(kBuckets);
@@ -301,7 +302,7 @@ class Grid {
     while ((std::int64_t(1) << bits) < cells_per_axis_) ++bits;
     const double top = double(cells_per_axis_ - 1);
 
-    std::vector<KeyIndex> keys(n);
+    std::vector<KeyIndex> keys = detail::large_vector<KeyIndex>(n);
     const std::int64_t count = std::int64_t(n);
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
     for (std::int64_t i = 0; i < count; ++i) {
@@ -315,6 +316,7 @@ class Grid {
     radix_sort(keys, 3 * bits);
 
     // Cells, their point runs, the points in that order, the hash.
+    detail::reserve_large(sorted_, n);
     sorted_.resize(n);
     cell_first_.clear();
     cell_key_.clear();
@@ -613,7 +615,7 @@ std::vector<Index> detail::morton_order(const std::vector<Vec3>& points) {
   constexpr int kOrderBits = 10;
   const double scale = double(1u << kOrderBits) / extent;
   const std::uint32_t top = (1u << kOrderBits) - 1;
-  std::vector<KeyIndex> keys(n);
+  std::vector<KeyIndex> keys = detail::large_vector<KeyIndex>(n);
   const std::int64_t count = std::int64_t(n);
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
   for (std::int64_t i = 0; i < count; ++i) {
@@ -625,7 +627,7 @@ std::vector<Index> detail::morton_order(const std::vector<Vec3>& points) {
     keys[std::size_t(i)] = {morton(c[0], c[1], c[2]), Index(i)};
   }
   radix_sort(keys, 3 * kOrderBits);
-  std::vector<Index> order(n);
+  std::vector<Index> order = detail::large_vector<Index>(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = keys[i].index;
   return order;
 }
@@ -649,8 +651,10 @@ IndexLists detail::k_nearest_neighbors_ranked(const std::vector<Vec3>& points, i
                        std::to_string(k) + " their neighbour lists exceed the 32-bit index range");
 
   IndexLists result;
+  detail::reserve_large(result.offsets, n + 1);
   result.offsets.resize(n + 1);
   for (std::size_t i = 0; i <= n; ++i) result.offsets[i] = Index(i * kk);
+  detail::reserve_large(result.items, n * kk);
   result.items.resize(n * kk);
 
   Grid grid;

@@ -3,6 +3,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "large_buffers.h"
 #include "local_pca.h"
 
 #include <cmath>
@@ -59,7 +60,7 @@ std::vector<Vec3> estimate_normals(const std::vector<Vec3>& points,
       throw InvalidInput("a neighbourhood refers to point " + std::to_string(q) +
                          " of a cloud of " + std::to_string(n) + " points");
 
-  std::vector<Vec3> normals(n);
+  std::vector<Vec3> normals = detail::large_vector<Vec3>(n, Vec3(0, 0, 0));
   const std::int64_t count = std::int64_t(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < count; ++i)

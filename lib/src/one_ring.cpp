@@ -9,6 +9,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "large_buffers.h"
 #include "local_pca.h"
 #include "spatial_order.h"
 
@@ -205,34 +206,43 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
       throw InvalidInput("a neighbour list refers to point " + std::to_string(q) +
                          " of a cloud of " + std::to_string(n) + " points");
 
-  // Each thread treats one contiguous block of points, in index order, and appends their
-  // lists to its own buffer; the blocks are then concatenated in order. So the result is
-  // the same for any thread count, and no n x k scratch array is needed.
-  const std::size_t requested_threads = std::size_t(std::max(1, omp_get_max_threads()));
-  const std::size_t blocks = std::max<std::size_t>(1, std::min(requested_threads, n / 1024));
+  // The points are cut into blocks of consecutive indices; a thread takes one block at a
+  // time (dynamic: their costs differ) and appends its lists to the block's own buffer; the
+  // buffers are then copied out in block order. So the result is the same for any thread
+  // count and schedule, and no n x k scratch array is needed.
+  constexpr std::size_t kBlock = 16384;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<Index>> block_items(blocks);
-  std::vector<Index> counts(n);
-#pragma omp parallel for schedule(static, 1) num_threads(int(blocks))
-  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
-    const std::size_t first = n * std::size_t(b) / blocks;
-    const std::size_t last = n * (std::size_t(b) + 1) / blocks;
+  std::vector<Index> counts = detail::large_vector<Index>(n);
+#pragma omp parallel if (n > std::size_t(detail::kParallelMinimum))
+  {
     Scratch scratch(k_max);
-    std::vector<Index>& items = block_items[std::size_t(b)];
-    items.reserve((last - first) * 7);  // a planar Delaunay vertex has 6 neighbours on average
-    for (std::size_t i = first; i < last; ++i) {
-      one_ring_of(points, Index(i), k_neighbors[i], rank, scratch);
-      items.insert(items.end(), scratch.ring.begin(), scratch.ring.end());
-      counts[i] = Index(scratch.ring.size());
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+      const std::size_t first = std::size_t(b) * kBlock;
+      const std::size_t last = std::min(n, first + kBlock);
+      std::vector<Index>& items = block_items[std::size_t(b)];
+      items.reserve((last - first) * 7);  // a planar Delaunay vertex has 6 neighbours on average
+      for (std::size_t i = first; i < last; ++i) {
+        one_ring_of(points, Index(i), k_neighbors[i], rank, scratch);
+        items.insert(items.end(), scratch.ring.begin(), scratch.ring.end());
+        counts[i] = Index(scratch.ring.size());
+      }
     }
   }
 
   IndexLists rings;
+  detail::reserve_large(rings.offsets, n + 1);
   rings.offsets.resize(n + 1);
   rings.offsets[0] = 0;
   for (std::size_t i = 0; i < n; ++i) rings.offsets[i + 1] = rings.offsets[i] + counts[i];
-  rings.items.reserve(rings.offsets[n]);
-  for (std::vector<Index>& items : block_items) {
-    rings.items.insert(rings.items.end(), items.begin(), items.end());
+  detail::reserve_large(rings.items, rings.offsets[n]);
+  rings.items.resize(rings.offsets[n]);
+#pragma omp parallel for schedule(static) if (n > std::size_t(detail::kParallelMinimum))
+  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+    std::vector<Index>& items = block_items[std::size_t(b)];
+    std::copy(items.begin(), items.end(),
+              rings.items.begin() + rings.offsets[std::size_t(b) * kBlock]);
     std::vector<Index>().swap(items);  // release each block as soon as it is copied
   }
   return rings;

@@ -14,6 +14,8 @@
 #include "featurelines/peel_boundaries.h"
 #include "featurelines/segmentation.h"
 
+#include "large_buffers.h"
+
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 #include <omp.h>
 
@@ -177,7 +179,7 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
 Result extract_feature_lines(const PointCloudMesh& cloud, const Parameters& parameters,
                              const Progress& progress) {
   std::vector<Vec3> points;
-  points.reserve(cloud.n_vertices());
+  detail::reserve_large(points, cloud.n_vertices());
   std::vector<Vec3> normals;
   const bool use_normals = parameters.segmentation.normals == NormalEstimation::input;
   if (use_normals && !cloud.has_vertex_normals())

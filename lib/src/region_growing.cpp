@@ -4,6 +4,7 @@
 #include "featurelines/segmentation.h"
 
 #include "angle_checks.h"
+#include "large_buffers.h"
 #include "spatial_order.h"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace featurelines {
@@ -52,7 +54,7 @@ class SplitMix64 {
 /// The order in which points are offered as seeds: a Fisher-Yates shuffle, so that
 /// "a random point not yet in a segment" is the first unassigned one of this order.
 std::vector<Index> seed_order(std::size_t n, std::uint64_t seed) {
-  std::vector<Index> order(n);
+  std::vector<Index> order = detail::large_vector<Index>(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = Index(i);
   SplitMix64 random(seed);
   for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[random.below(i)]);
@@ -60,65 +62,92 @@ std::vector<Index> seed_order(std::size_t n, std::uint64_t seed) {
 }
 
 /// The 1-ring relation is not symmetric (q in the 1-ring of p does not imply the reverse),
-/// so the growing walks the union of both directions: row p holds the 1-ring of p and
-/// every q whose 1-ring holds p. A pair present in both directions appears twice in the
-/// row; that only repeats a test on an already assigned point, so no deduplication.
-IndexLists symmetric_adjacency(const IndexLists& one_rings) {
+/// so the growing walks the union of both directions. Row p, in the order of the plain
+/// serial construction on the input order ("for each p, for each q of its 1-ring, append
+/// q to row p and p to row q"), each point once, at its first place:
+///   1. the points before p in the input order whose 1-ring holds p, by input order;
+///   2. the 1-ring of p (sorted by rank), less those already in part 1;
+///   3. the points after p whose 1-ring holds p but that are not in the 1-ring of p.
+/// The breadth-first growing takes only the first occurrence of a point in a row into
+/// account (a later one meets it assigned, or fails the same test again), so the rows
+/// without repeats grow the same segments as the serial ones with. `rank` (null: the
+/// identity) gives the input order of points stored in another order; the 1-rings are
+/// sorted by it.
+///
+/// Most pairs are mutual (q in the 1-ring of p and p in that of q); only the one-sided
+/// ones need a list of their own ("incoming"), so the rows are built in parallel, point by
+/// point, without the serial pass over every pair.
+IndexLists symmetric_adjacency(const IndexLists& one_rings, const Index* rank) {
   const std::size_t n = one_rings.size();
-  IndexLists adjacency;
-  adjacency.offsets.assign(n + 1, 0);
-  for (std::size_t p = 0; p < n; ++p) {
-    adjacency.offsets[p + 1] += Index(one_rings[p].size());
-    for (Index q : one_rings[p]) ++adjacency.offsets[std::size_t(q) + 1];
-  }
-  for (std::size_t p = 0; p < n; ++p) adjacency.offsets[p + 1] += adjacency.offsets[p];
-  adjacency.items.resize(adjacency.offsets[n]);
-  std::vector<Index> fill(adjacency.offsets.begin(), adjacency.offsets.end() - 1);
-  for (std::size_t p = 0; p < n; ++p)
-    for (Index q : one_rings[p]) {
-      adjacency.items[fill[p]++] = q;
-      adjacency.items[fill[q]++] = Index(p);
-    }
-  return adjacency;
-}
+  const std::int64_t count = std::int64_t(n);
+  const bool parallel = count > detail::kParallelMinimum;
+  const auto rank_of = [rank](Index q) { return rank ? rank[q] : q; };
+  const auto holds = [&one_rings](Index q, Index p) {
+    for (Index r : one_rings[q])
+      if (r == p) return true;
+    return false;
+  };
 
-/// The same rows as symmetric_adjacency would give in the input order, for points and
-/// 1-rings stored in another order (position i holds input point rank[i]; the 1-rings are
-/// sorted by rank): row p = the points whose 1-ring holds p and that come before p in the
-/// input order, by rank, then the 1-ring of p, then those that come after p.
-IndexLists symmetric_adjacency_ranked(const IndexLists& one_rings, const Index* rank) {
-  const std::size_t n = one_rings.size();
-  IndexLists incoming;  // who holds p in its 1-ring
-  incoming.offsets.assign(n + 1, 0);
-  for (Index q : one_rings.items) ++incoming.offsets[std::size_t(q) + 1];
+  // The one-sided pairs (p holds q, q does not hold p), gathered per block of points so
+  // that their order does not depend on the schedule.
+  constexpr std::size_t kBlock = 16384;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::pair<Index, Index>>> one_sided(blocks);  // (q, p)
+#pragma omp parallel for schedule(dynamic, 1) if (parallel)
+  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+    const std::size_t first = std::size_t(b) * kBlock, last = std::min(n, first + kBlock);
+    for (std::size_t p = first; p < last; ++p)
+      for (Index q : one_rings[p])
+        if (!holds(q, Index(p))) one_sided[std::size_t(b)].emplace_back(q, Index(p));
+  }
+  IndexLists incoming;  // row q: the points holding q that q does not hold, by rank
+  incoming.offsets = detail::large_vector<Index>(n + 1, 0);
+  for (const auto& pairs : one_sided)
+    for (const auto& [q, p] : pairs) ++incoming.offsets[std::size_t(q) + 1];
   for (std::size_t p = 0; p < n; ++p) incoming.offsets[p + 1] += incoming.offsets[p];
   incoming.items.resize(incoming.offsets[n]);
   {
     std::vector<Index> fill(incoming.offsets.begin(), incoming.offsets.end() - 1);
-    for (std::size_t p = 0; p < n; ++p)
-      for (Index q : one_rings[p]) incoming.items[fill[q]++] = Index(p);
+    for (const auto& pairs : one_sided)
+      for (const auto& [q, p] : pairs) incoming.items[fill[q]++] = p;
   }
+  std::vector<std::vector<std::pair<Index, Index>>>().swap(one_sided);
+
   IndexLists adjacency;
-  adjacency.offsets.assign(n + 1, 0);
+  adjacency.offsets = detail::large_vector<Index>(n + 1, 0);
   for (std::size_t p = 0; p < n; ++p)
     adjacency.offsets[p + 1] = adjacency.offsets[p] + Index(one_rings[p].size()) +
                                (incoming.offsets[p + 1] - incoming.offsets[p]);
+  detail::reserve_large(adjacency.items, adjacency.offsets[n]);
   adjacency.items.resize(adjacency.offsets[n]);
-  const auto by_rank = [rank](Index a, Index b) { return rank[a] < rank[b]; };
-  const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+  const auto by_rank = [&rank_of](Index a, Index b) { return rank_of(a) < rank_of(b); };
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::int64_t pi = 0; pi < count; ++pi) {
-    const std::size_t p = std::size_t(pi);
-    Index* first = incoming.items.data() + incoming.offsets[p];
-    Index* last = incoming.items.data() + incoming.offsets[p + 1];
-    std::sort(first, last, by_rank);
-    Index* split = first;
-    while (split != last && rank[*split] < rank[p]) ++split;
-    Index* out = adjacency.items.data() + adjacency.offsets[p];
-    out = std::copy(first, split, out);
+    const Index p = Index(pi);
+    const Index rank_p = rank_of(p);
+    Index* in_first = incoming.items.data() + incoming.offsets[p];
+    Index* in_last = incoming.items.data() + incoming.offsets[p + 1];
+    std::sort(in_first, in_last, by_rank);
     const IndexRange ring = one_rings[p];
-    out = std::copy(ring.begin(), ring.end(), out);
-    std::copy(split, last, out);
+    Index* out = adjacency.items.data() + adjacency.offsets[p];
+    // Part 1: the mutual ring members and the incoming ones before p, merged by rank.
+    const Index* r = ring.begin();
+    Index* in = in_first;
+    while (true) {
+      while (r != ring.end() && rank_of(*r) < rank_p && !holds(*r, p)) ++r;
+      const bool ring_next = r != ring.end() && rank_of(*r) < rank_p;
+      const bool in_next = in != in_last && rank_of(*in) < rank_p;
+      if (!ring_next && !in_next) break;
+      if (ring_next && (!in_next || rank_of(*r) < rank_of(*in)))
+        *out++ = *r++;
+      else
+        *out++ = *in++;
+    }
+    // Part 2: the rest of the ring. Part 3: the incoming ones after p.
+    for (Index q : ring)
+      if (!(rank_of(q) < rank_p && holds(q, p))) *out++ = q;
+    out = std::copy(in, in_last, out);
+    // Every row is filled exactly: its size counted the ring and the incoming once each.
   }
   return adjacency;
 }
@@ -139,9 +168,9 @@ Segmentation grow_on(const IndexLists& adjacency, const std::vector<Vec3>& norma
     for (Index& s : seeds) s = position[s];
 
   Segmentation result;
-  result.segment_of_point.assign(n, kUnassigned);
+  result.segment_of_point = detail::large_vector<Index>(n, kUnassigned);
   std::vector<Index> queue;  // breadth-first: every point's neighbours before theirs
-  queue.reserve(n);
+  detail::reserve_large(queue, n);
   for (Index seed : seeds) {
     if (result.segment_of_point[seed] != kUnassigned) continue;
     const Index segment = Index(result.segment_size.size());
@@ -188,8 +217,8 @@ Segmentation grow_regions(const IndexLists& one_rings, const std::vector<Vec3>& 
   const double pi = std::acos(-1.0);
   const double cos_alpha = std::cos(parameters.alpha_degrees * pi / 180);
   const double cos_beta = std::cos(parameters.beta_degrees * pi / 180);
-  return grow_on(symmetric_adjacency(one_rings), normals, cos_alpha, cos_beta, parameters.seed,
-                 nullptr);
+  return grow_on(symmetric_adjacency(one_rings, nullptr), normals, cos_alpha, cos_beta,
+                 parameters.seed, nullptr);
 }
 
 Segmentation detail::grow_regions_ranked(const IndexLists& one_rings,
@@ -201,7 +230,7 @@ Segmentation detail::grow_regions_ranked(const IndexLists& one_rings,
   const double pi = std::acos(-1.0);
   const double cos_alpha = std::cos(parameters.alpha_degrees * pi / 180);
   const double cos_beta = std::cos(parameters.beta_degrees * pi / 180);
-  return grow_on(symmetric_adjacency_ranked(one_rings, rank), normals, cos_alpha, cos_beta,
+  return grow_on(symmetric_adjacency(one_rings, rank), normals, cos_alpha, cos_beta,
                  parameters.seed, position);
 }
 

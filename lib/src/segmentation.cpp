@@ -5,6 +5,7 @@
 #include "featurelines/errors.h"
 
 #include "angle_checks.h"
+#include "large_buffers.h"
 #include "local_pca.h"
 #include "spatial_order.h"
 
@@ -113,11 +114,11 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     order.resize(n);
     std::iota(order.begin(), order.end(), Index(0));
   }
-  std::vector<Vec3> sorted(n);
+  std::vector<Vec3> sorted = detail::large_vector<Vec3>(n, Vec3(0, 0, 0));
   const std::int64_t count = std::int64_t(n);
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
   for (std::int64_t i = 0; i < count; ++i) sorted[std::size_t(i)] = points[order[std::size_t(i)]];
-  std::vector<Index> position(n);  // input index -> position
+  std::vector<Index> position = detail::large_vector<Index>(n);  // input index -> position
   for (std::size_t i = 0; i < n; ++i) position[order[i]] = Index(i);
 
   IndexLists sorted_rings;
@@ -174,9 +175,10 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   // Back to the input order: list of input point i = the list at position[i], entries
   // mapped to input indices (their order, by input index, is kept).
   IndexLists& rings = result.one_rings;
-  rings.offsets.assign(n + 1, 0);
+  rings.offsets = detail::large_vector<Index>(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
     rings.offsets[i + 1] = rings.offsets[i] + Index(sorted_rings[position[i]].size());
+  detail::reserve_large(rings.items, sorted_rings.items.size());
   rings.items.resize(sorted_rings.items.size());
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
   for (std::int64_t i = 0; i < count; ++i) {
@@ -186,11 +188,13 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   // The growing runs in storage order too (its rows, seeds and queue follow the input
   // order, see grow_regions_ranked), on normals in storage order.
   if (result.normals_used == NormalEstimation::input) {
+    detail::reserve_large(sorted_normals, n);
     sorted_normals.resize(n);
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
     for (std::int64_t i = 0; i < count; ++i)
       sorted_normals[std::size_t(i)] = result.normals[order[std::size_t(i)]];
   } else {
+    detail::reserve_large(result.normals, n);
     result.normals.resize(n);
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
     for (std::int64_t i = 0; i < count; ++i)
@@ -199,6 +203,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   Segmentation grown = detail::grow_regions_ranked(sorted_rings, sorted_normals, parameters,
                                                    order.data(), position.data());
   result.segmentation.segment_size = std::move(grown.segment_size);
+  detail::reserve_large(result.segmentation.segment_of_point, n);
   result.segmentation.segment_of_point.resize(n);
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
   for (std::int64_t i = 0; i < count; ++i)
