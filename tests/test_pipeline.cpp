@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,37 @@ TEST_CASE("pipeline: progress is reported and can cancel") {
                                           return fraction < 0.5;
                                         }),
                   Cancelled);
+}
+
+TEST_CASE("pipeline: the parts of step 1 report progress and can cancel") {
+  // Step 1 is most of the time on big clouds: its parts report on their own.
+  std::vector<std::string> steps;
+  std::vector<double> fractions;
+  extract_feature_lines(cube_cloud(), Parameters{}, [&](double fraction, const char* step) {
+    steps.emplace_back(step);
+    fractions.push_back(fraction);
+    return true;
+  });
+  const std::vector<std::string> parts = {"k nearest neighbours", "1-rings", "normals",
+                                          "region growing"};
+  auto at = steps.begin();
+  for (const std::string& part : parts) {
+    at = std::find(at, steps.end(), part);
+    REQUIRE(at != steps.end());  // every part, in this order
+    const double fraction = fractions[std::size_t(at - steps.begin())];
+    CHECK(fraction > 0.0);
+    CHECK(fraction < 0.70);  // before G_all
+  }
+
+  // Cancelled in the middle of step 1, at the first part after the neighbours.
+  int calls = 0;
+  CHECK_THROWS_AS(extract_feature_lines(cube_cloud(), Parameters{},
+                                        [&](double, const char* step) {
+                                          ++calls;
+                                          return std::string(step) != "1-rings";
+                                        }),
+                  Cancelled);
+  CHECK(calls == 3);  // segmentation, neighbours, 1-rings: nothing after
 }
 
 TEST_CASE("pipeline: the thread count does not change the result") {

@@ -166,22 +166,49 @@ struct KeyIndex {
 };
 
 /// LSD radix sort by key, 11 bits a pass, only over the bits in use; stable, so equal keys
-/// keep the index order and the layout is deterministic.
+/// keep the index order and the layout is deterministic. On big arrays each thread counts
+/// and scatters its own contiguous chunk, the chunks' places per digit in chunk order: the
+/// same stable result for any thread count.
 void radix_sort(std::vector<KeyIndex>& a, int bits) {
-  std::vector<KeyIndex> b = detail::large_vector<KeyIndex>(a.size());
+  const std::size_t n = a.size();
+  std::vector<KeyIndex> b = detail::large_vector<KeyIndex>(n);
   constexpr int kDigit = 11;
   constexpr std::size_t kBuckets = std::size_t(1) << kDigit;
-  std::vector<std::size_t> count(kBuckets);
+  const bool parallel = std::int64_t(n) > detail::kParallelMinimum;
+  const std::size_t chunks = parallel ? std::size_t(std::max(1, omp_get_max_threads())) : 1;
+  std::vector<std::size_t> count(chunks * kBuckets);  // [chunk][digit]
   for (int shift = 0; shift < bits; shift += kDigit) {
-    std::fill(count.begin(), count.end(), 0);
-    for (const KeyIndex& e : a) ++count[(e.key >> shift) & (kBuckets - 1)];
-    std::size_t sum = 0;
-    for (std::size_t& c : count) {
-      const std::size_t here = c;
-      c = sum;
-      sum += here;
+    const auto digit = [shift](const KeyIndex& e) {
+      return std::size_t((e.key >> shift) & (kBuckets - 1));
+    };
+#pragma omp parallel if (parallel)
+    {
+#pragma omp for schedule(static)
+      for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
+        std::size_t* mine = count.data() + std::size_t(c) * kBuckets;
+        std::fill(mine, mine + kBuckets, 0);
+        for (std::size_t i = n * std::size_t(c) / chunks, last = n * std::size_t(c + 1) / chunks;
+             i < last; ++i)
+          ++mine[digit(a[i])];
+      }
+#pragma omp single
+      {
+        std::size_t sum = 0;
+        for (std::size_t d = 0; d < kBuckets; ++d)
+          for (std::size_t t = 0; t < chunks; ++t) {
+            const std::size_t here = count[t * kBuckets + d];
+            count[t * kBuckets + d] = sum;
+            sum += here;
+          }
+      }
+#pragma omp for schedule(static)
+      for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
+        std::size_t* mine = count.data() + std::size_t(c) * kBuckets;
+        for (std::size_t i = n * std::size_t(c) / chunks, last = n * std::size_t(c + 1) / chunks;
+             i < last; ++i)
+          b[mine[digit(a[i])]++] = a[i];
+      }
     }
-    for (const KeyIndex& e : a) b[count[(e.key >> shift) & (kBuckets - 1)]++] = e;
     a.swap(b);
   }
 }
@@ -320,14 +347,17 @@ class Grid {
     sorted_.resize(n);
     cell_first_.clear();
     cell_key_.clear();
+#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+    for (std::int64_t i = 0; i < count; ++i) {
+      const Vec3& p = points[keys[std::size_t(i)].index];
+      sorted_[std::size_t(i)] = {p[0], p[1], p[2], keys[std::size_t(i)].index};
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint64_t key = keys[i].key;
       if (i == 0 || key != cell_key_.back()) {
         cell_key_.push_back(key);
         cell_first_.push_back(Index(i));
       }
-      const Vec3& p = points[keys[i].index];
-      sorted_[i] = {p[0], p[1], p[2], keys[i].index};
     }
     cell_first_.push_back(Index(n));
     std::size_t table = 16;

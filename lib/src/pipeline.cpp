@@ -95,8 +95,14 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   StepClock clock(progress);
 
   clock.next(0.0, "first-order segmentation");
+  // Step 1 takes most of the time: its parts report as 0 .. 70 %.
+  Progress step1_progress;
+  if (progress)
+    step1_progress = [&progress](double fraction, const char* part) {
+      return progress(0.70 * fraction, part);
+    };
   FirstOrderSegmentation step1 =
-      segment_point_cloud(points, parameters.segmentation, input_normals);
+      segment_point_cloud(points, parameters.segmentation, input_normals, step1_progress);
   report.seconds_segmentation = clock.next(0.70, "G_all");
   report.noise_level = step1.noise_level;
   switch (step1.normals_used) {

@@ -88,8 +88,9 @@ IndexLists symmetric_adjacency(const IndexLists& one_rings, const Index* rank) {
     return false;
   };
 
-  // The one-sided pairs (p holds q, q does not hold p), gathered per block of points so
-  // that their order does not depend on the schedule.
+  // Which 1-ring entries are mutual, and the one-sided pairs (p holds q, q does not hold
+  // p), gathered per block of points so that their order does not depend on the schedule.
+  std::vector<char> mutual = detail::large_vector<char>(one_rings.items.size());
   constexpr std::size_t kBlock = 16384;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::pair<Index, Index>>> one_sided(blocks);  // (q, p)
@@ -97,8 +98,11 @@ IndexLists symmetric_adjacency(const IndexLists& one_rings, const Index* rank) {
   for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
     const std::size_t first = std::size_t(b) * kBlock, last = std::min(n, first + kBlock);
     for (std::size_t p = first; p < last; ++p)
-      for (Index q : one_rings[p])
-        if (!holds(q, Index(p))) one_sided[std::size_t(b)].emplace_back(q, Index(p));
+      for (Index e = one_rings.offsets[p]; e < one_rings.offsets[p + 1]; ++e) {
+        const Index q = one_rings.items[e];
+        mutual[e] = holds(q, Index(p));
+        if (!mutual[e]) one_sided[std::size_t(b)].emplace_back(q, Index(p));
+      }
   }
   IndexLists incoming;  // row q: the points holding q that q does not hold, by rank
   incoming.offsets = detail::large_vector<Index>(n + 1, 0);
@@ -128,24 +132,25 @@ IndexLists symmetric_adjacency(const IndexLists& one_rings, const Index* rank) {
     Index* in_first = incoming.items.data() + incoming.offsets[p];
     Index* in_last = incoming.items.data() + incoming.offsets[p + 1];
     std::sort(in_first, in_last, by_rank);
-    const IndexRange ring = one_rings[p];
+    const Index ring_first = one_rings.offsets[p], ring_last = one_rings.offsets[p + 1];
+    const Index* ring = one_rings.items.data();
     Index* out = adjacency.items.data() + adjacency.offsets[p];
     // Part 1: the mutual ring members and the incoming ones before p, merged by rank.
-    const Index* r = ring.begin();
+    Index r = ring_first;
     Index* in = in_first;
     while (true) {
-      while (r != ring.end() && rank_of(*r) < rank_p && !holds(*r, p)) ++r;
-      const bool ring_next = r != ring.end() && rank_of(*r) < rank_p;
+      while (r != ring_last && rank_of(ring[r]) < rank_p && !mutual[r]) ++r;
+      const bool ring_next = r != ring_last && rank_of(ring[r]) < rank_p;
       const bool in_next = in != in_last && rank_of(*in) < rank_p;
       if (!ring_next && !in_next) break;
-      if (ring_next && (!in_next || rank_of(*r) < rank_of(*in)))
-        *out++ = *r++;
+      if (ring_next && (!in_next || rank_of(ring[r]) < rank_of(*in)))
+        *out++ = ring[r++];
       else
         *out++ = *in++;
     }
     // Part 2: the rest of the ring. Part 3: the incoming ones after p.
-    for (Index q : ring)
-      if (!(rank_of(q) < rank_p && holds(q, p))) *out++ = q;
+    for (Index e = ring_first; e != ring_last; ++e)
+      if (!(mutual[e] && rank_of(ring[e]) < rank_p)) *out++ = ring[e];
     out = std::copy(in, in_last, out);
     // Every row is filled exactly: its size counted the ring and the incoming once each.
   }

@@ -96,7 +96,12 @@ double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k
 
 FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
                                            const SegmentationParameters& parameters,
-                                           const std::vector<Vec3>* input_normals) {
+                                           const std::vector<Vec3>* input_normals,
+                                           const Progress& progress) {
+  // The fractions are the parts' shares of the time on a million points (bench/speed.cpp).
+  const auto report = [&progress](double fraction, const char* part) {
+    if (progress && !progress(fraction, part)) throw Cancelled();
+  };
   check_parameters(parameters);
   check_points(points, parameters.k);
   FirstOrderSegmentation result;
@@ -124,9 +129,12 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   IndexLists sorted_rings;
   std::vector<Vec3> sorted_normals;
   {
+    report(0.05, "k nearest neighbours");
     const IndexLists k_neighbors =
         detail::k_nearest_neighbors_ranked(sorted, parameters.k, order.data());
+    report(0.40, "1-rings");
     sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data());
+    report(0.70, "normals");
     result.normals_used = parameters.normals;
     if (parameters.normals == NormalEstimation::automatic) {
       // 1-ring normals separate the sides of a crease best but follow every noisy point;
@@ -200,6 +208,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     for (std::int64_t i = 0; i < count; ++i)
       result.normals[std::size_t(i)] = sorted_normals[position[std::size_t(i)]];
   }
+  report(0.80, "region growing");
   Segmentation grown = detail::grow_regions_ranked(sorted_rings, sorted_normals, parameters,
                                                    order.data(), position.data());
   result.segmentation.segment_size = std::move(grown.segment_size);

@@ -75,10 +75,6 @@ struct Result {
   Report report;
 };
 
-/// Progress: called with a fraction in [0,1] and the name of the running step. Returning
-/// false cancels the run (extract_feature_lines then throws Cancelled).
-using Progress = std::function<bool(double fraction, const char* step)>;
-
 /// Runs the six steps of Algorithm 1.
 /// \throw InvalidInput on an empty cloud, fewer points than k+1, non-finite coordinates,
 ///        or parameters out of range. A planar cloud is valid and gives no lines.

@@ -59,9 +59,12 @@ struct FirstOrderSegmentation {
 /// Runs step 1 whole.
 /// \throw InvalidInput on too few points, non-finite coordinates or bad parameters.
 /// `input_normals` is used only with NormalEstimation::input (then it must have one
-/// normal per point).
+/// normal per point). `progress`, if given, is called before each part (k nearest
+/// neighbours, 1-rings, normals, region growing) with the fraction of step 1 done.
+/// \throw Cancelled when progress returns false.
 FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
                                            const SegmentationParameters& parameters,
-                                           const std::vector<Vec3>* input_normals = nullptr);
+                                           const std::vector<Vec3>* input_normals = nullptr,
+                                           const Progress& progress = {});
 
 }  // namespace featurelines

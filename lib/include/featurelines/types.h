@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -44,6 +45,10 @@ struct IndexLists {
     offsets.push_back(static_cast<Index>(items.size()));
   }
 };
+
+/// Progress: called with a fraction in [0,1] and the name of the running step. Returning
+/// false cancels the run (the call then throws Cancelled, see errors.h).
+using Progress = std::function<bool(double fraction, const char* step)>;
 
 /// An undirected edge (a < b by convention where a list of edges is returned).
 using Edge = std::pair<Index, Index>;
