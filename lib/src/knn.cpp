@@ -218,24 +218,45 @@ struct GridPoint {
   Index id;  ///< index in the input
 };
 
-/// Candidate points, one array per coordinate (the float pass vectorises).
-struct Candidates {
-  std::vector<float> x, y, z;
-  std::vector<Index> id;
-  void clear() {
-    x.clear();
-    y.clear();
-    z.clear();
-    id.clear();
-  }
+/// Candidate points, one array per coordinate (the float pass vectorises). The arrays
+/// only grow: clearing keeps their memory, appending writes without a size check per
+/// point.
+class Candidates {
+ public:
+  void clear() { size_ = 0; }
   void append(const GridPoint* first, const GridPoint* last) {
-    for (const GridPoint* p = first; p != last; ++p) {
-      x.push_back(p->x);
-      y.push_back(p->y);
-      z.push_back(p->z);
-      id.push_back(p->id);
+    const std::size_t m = std::size_t(last - first);
+    if (size_ + m > id_.size()) {
+      const std::size_t capacity = std::max<std::size_t>(2 * id_.size(), size_ + m);
+      x_.resize(capacity);
+      y_.resize(capacity);
+      z_.resize(capacity);
+      id_.resize(capacity);
     }
+    for (std::size_t j = 0; j < m; ++j) {
+      x_[size_ + j] = first[j].x;
+      y_[size_ + j] = first[j].y;
+      z_[size_ + j] = first[j].z;
+      id_[size_ + j] = first[j].id;
+    }
+    size_ += m;
   }
+  std::size_t size() const { return size_; }
+  const float* x() const { return x_.data(); }
+  const float* y() const { return y_.data(); }
+  const float* z() const { return z_.data(); }
+  const Index* id() const { return id_.data(); }
+
+ private:
+  std::size_t size_ = 0;
+  std::vector<float> x_, y_, z_;
+  std::vector<Index> id_;
+};
+
+/// Per-thread buffers of the float pre-filter: distances, and the candidates passing.
+struct FilterScratch {
+  std::vector<float> f;
+  std::vector<std::uint32_t> pass;
 };
 
 /// The k nearest so far of one query, sorted by (distance, index); same order as
@@ -245,7 +266,9 @@ class TopK {
   /// `bound`: a squared distance within which at least k points other than `self` are
   /// known to lie (inflated by the caller); farther points are refused from the start.
   TopK(std::size_t k, Index self, double bound, const Index* rank)
-      : k_(k), self_(self), limit_(bound), rank_(rank) {}
+      : k_(k), self_(self), rank_(rank) {
+    set_limit(bound);
+  }
   void offer(double d, Index id) {
     if (id == self_) return;
     if (count_ < k_) {
@@ -253,36 +276,56 @@ class TopK {
     } else if (!before(d, id, distance_[k_ - 1], index_[k_ - 1])) {
       return;
     }
+    // Insertion in (distance, rank) order: first past the farther ones, then past the
+    // equally far ones of higher rank (ties are rare, so the main loop tests d only).
     std::size_t slot = count_ < k_ ? count_++ : k_ - 1;
-    while (slot > 0 && before(d, id, distance_[slot - 1], index_[slot - 1])) {
+    while (slot > 0 && distance_[slot - 1] > d) {
+      distance_[slot] = distance_[slot - 1];
+      index_[slot] = index_[slot - 1];
+      --slot;
+    }
+    while (slot > 0 && distance_[slot - 1] == d && rank_of(id) < rank_of(index_[slot - 1])) {
       distance_[slot] = distance_[slot - 1];
       index_[slot] = index_[slot - 1];
       --slot;
     }
     distance_[slot] = d;
     index_[slot] = id;
-    if (count_ == k_) limit_ = distance_[k_ - 1];
+    if (count_ == k_) set_limit(distance_[k_ - 1]);
   }
   /// Offers every candidate; a cheap float distance first rejects those that cannot
   /// enter (float rounding is below 1e-6 relative, far inside the 1e-5 slack), so the
   /// exact double comparison decides exactly as if every candidate were offered.
-  void offer_all(const Candidates& c, const double q[3], std::vector<float>& scratch) {
-    const std::size_t m = c.id.size();
-    scratch.resize(m);
+  void offer_all(const Candidates& c, const double q[3], FilterScratch& scratch) {
+    const std::size_t m = c.size();
+    if (scratch.f.size() < m + 1) {
+      scratch.f.resize(std::max(m + 1, 2 * scratch.f.size()));
+      scratch.pass.resize(scratch.f.size());
+    }
     const float qx = float(q[0]), qy = float(q[1]), qz = float(q[2]);
-    float* f = scratch.data();
-    const float* x = c.x.data();
-    const float* y = c.y.data();
-    const float* z = c.z.data();
+    float* f = scratch.f.data();
+    const float* x = c.x();
+    const float* y = c.y();
+    const float* z = c.z();
 #pragma omp simd
     for (std::size_t j = 0; j < m; ++j) {
       const float dx = qx - x[j], dy = qy - y[j], dz = qz - z[j];
       f[j] = dx * dx + dy * dy + dz * dz;
     }
+    // The candidates under the current limit, listed without a branch per candidate
+    // (which ones pass is unpredictable); the limit only falls, offer decides exactly.
+    std::uint32_t* pass = scratch.pass.data();
+    std::size_t passed = 0;
+    const float limit = float_limit_;
     for (std::size_t j = 0; j < m; ++j) {
-      if (double(f[j]) * (1 - 1e-5) > limit_) continue;
+      pass[passed] = std::uint32_t(j);
+      passed += f[j] <= limit;
+    }
+    for (std::size_t t = 0; t < passed; ++t) {
+      const std::size_t j = pass[t];
+      if (f[j] > float_limit_) continue;
       const double dx = q[0] - double(x[j]), dy = q[1] - double(y[j]), dz = q[2] - double(z[j]);
-      offer(dx * dx + dy * dy + dz * dz, c.id[j]);
+      offer(dx * dx + dy * dy + dz * dz, c.id()[j]);
     }
   }
   bool full() const { return count_ == k_; }
@@ -293,14 +336,22 @@ class TopK {
   static constexpr std::size_t kCapacity = 64;
 
  private:
+  Index rank_of(Index i) const { return rank_ ? rank_[i] : i; }
   bool before(double d, Index i, double other_d, Index other_i) const {
-    return d < other_d ||
-           (d == other_d && (rank_ ? rank_[i] < rank_[other_i] : i < other_i));
+    return d < other_d || (d == other_d && rank_of(i) < rank_of(other_i));
+  }
+  /// The float pre-filter passes every candidate whose float distance f has
+  /// f * (1 - 1e-5) <= limit: its bound is limit / (1 - 1e-5), made a float rounded up
+  /// (the 1e-6 margin exceeds float rounding, 6e-8 relative).
+  void set_limit(double limit) {
+    limit_ = limit;
+    float_limit_ = float(limit / (1 - 1e-5) * (1 + 1e-6));
   }
   std::size_t k_;
   Index self_;
   std::size_t count_ = 0;
-  double limit_;  ///< the bound until k are found, then the k-th distance
+  double limit_ = 0;  ///< the bound until k are found, then the k-th distance
+  float float_limit_ = 0;  ///< see set_limit
   const Index* rank_;
   double distance_[kCapacity];
   Index index_[kCapacity];
@@ -454,7 +505,7 @@ class Grid {
         bound = r * r * (1 + 1e-9) + 1e-300;
       }
       TopK top(k, p.id, bound, rank);
-      top.offer_all(candidates, q, float_scratch());
+      top.offer_all(candidates, q, filter_scratch());
       // Rings until k are found (a sparse spot), then the ball of the k-th distance.
       int ring = 1;
       while (!top.full() && ring <= kMaxRing) {
@@ -466,7 +517,7 @@ class Grid {
             for (int dx = -ring; dx <= ring; ++dx)
               if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) == ring)
                 append_cell(cc, dx, dy, dz, shell);
-        top.offer_all(shell, q, float_scratch());
+        top.offer_all(shell, q, filter_scratch());
       }
       const bool settled = top.full() && (top.worst() < squared_margin(q, cc, ring) ||
                                           search_ball(q, cc, ring, top));
@@ -549,7 +600,7 @@ class Grid {
           if (cell < 0) continue;
           shell.clear();
           append_cell(std::size_t(cell), shell);
-          top.offer_all(shell, q, float_scratch());
+          top.offer_all(shell, q, filter_scratch());
         }
     return true;
   }
@@ -571,8 +622,8 @@ class Grid {
     thread_local Candidates buffer;
     return buffer;
   }
-  static std::vector<float>& float_scratch() {
-    thread_local std::vector<float> buffer;
+  static FilterScratch& filter_scratch() {
+    thread_local FilterScratch buffer;
     return buffer;
   }
 
