@@ -70,28 +70,55 @@ std::vector<Vec3> checked_input_normals(const std::vector<Vec3>* input_normals,
 
 }  // namespace
 
-double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k_neighbors) {
-  if (k_neighbors.size() != points.size())
-    throw InvalidInput("estimate_noise_level: one neighbour list per point is needed");
-  std::vector<double> residual;
-  for (std::size_t i = 0; i < points.size(); i += 16) {
-    detail::CovarianceAccumulator accumulator(points[i]);
-    accumulator.add(points[i]);
-    double distance = 0;
-    for (Index j : k_neighbors[i]) {
-      accumulator.add(points[j]);
-      distance += (points[j] - points[i]).norm();
-    }
-    if (k_neighbors[i].empty() || distance == 0) continue;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-    eigen.computeDirect(accumulator.covariance(), Eigen::EigenvaluesOnly);
-    const double mean_distance = distance / double(k_neighbors[i].size());
-    residual.push_back(std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) / mean_distance);
+namespace {
+
+/// Every 16th point is sampled: the median is stable long before, and the estimate stays
+/// a small part of step 1.
+constexpr std::size_t kNoiseSampleStride = 16;
+
+/// The residual of point i (see estimate_noise_level); negative when it has none.
+double plane_residual(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
+  detail::CovarianceAccumulator accumulator(points[i]);
+  accumulator.add(points[i]);
+  double distance = 0;
+  for (Index j : neighbors) {
+    accumulator.add(points[j]);
+    distance += (points[j] - points[i]).norm();
   }
+  if (neighbors.empty() || distance == 0) return -1;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(accumulator.covariance(), Eigen::EigenvaluesOnly);
+  const double mean_distance = distance / double(neighbors.size());
+  return std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) / mean_distance;
+}
+
+/// The median residual over the sample points (input indices 0, 16, 32, ...), read where
+/// the points are stored: input point i at position[i] (null: the identity). The value
+/// does not depend on the storage order nor on the thread count.
+double median_residual(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
+                       const Index* position) {
+  const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
+  std::vector<double> residual(samples);
+#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::kParallelMinimum / 16)
+  for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
+    const std::size_t input = std::size_t(s) * kNoiseSampleStride;
+    const Index at = position ? position[input] : Index(input);
+    residual[std::size_t(s)] = plane_residual(points, at, k_neighbors[at]);
+  }
+  residual.erase(std::remove_if(residual.begin(), residual.end(), [](double r) { return r < 0; }),
+                 residual.end());
   if (residual.empty()) return 0.0;
   auto middle = residual.begin() + residual.size() / 2;
   std::nth_element(residual.begin(), middle, residual.end());
   return *middle;
+}
+
+}  // namespace
+
+double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k_neighbors) {
+  if (k_neighbors.size() != points.size())
+    throw InvalidInput("estimate_noise_level: one neighbour list per point is needed");
+  return median_residual(points, k_neighbors, nullptr);
 }
 
 FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
@@ -124,7 +151,8 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
 #pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
   for (std::int64_t i = 0; i < count; ++i) sorted[std::size_t(i)] = points[order[std::size_t(i)]];
   std::vector<Index> position = detail::large_vector<Index>(n);  // input index -> position
-  for (std::size_t i = 0; i < n; ++i) position[order[i]] = Index(i);
+#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+  for (std::int64_t i = 0; i < count; ++i) position[order[std::size_t(i)]] = Index(i);
 
   IndexLists sorted_rings;
   std::vector<Vec3> sorted_normals;
@@ -139,16 +167,9 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     if (parameters.normals == NormalEstimation::automatic) {
       // 1-ring normals separate the sides of a crease best but follow every noisy point;
       // the k nearest neighbours average the noise out (measured: bench/results/quality.md).
-      // estimate_noise_level reads the lists of every 16th input point only: those are
-      // given in input indices, the others left empty.
-      IndexLists sampled;
-      sampled.offsets.assign(n + 1, 0);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (i % 16 == 0)
-          for (Index q : k_neighbors[position[i]]) sampled.items.push_back(order[q]);
-        sampled.offsets[i + 1] = Index(sampled.items.size());
-      }
-      result.noise_level = estimate_noise_level(points, sampled);
+      // The estimate of the input order (the same sample points, the same list order),
+      // read in storage order.
+      result.noise_level = median_residual(sorted, k_neighbors, position.data());
       result.normals_used = result.noise_level > parameters.noise_threshold
                                 ? NormalEstimation::knn_pca
                                 : NormalEstimation::one_ring_pca;
