@@ -12,6 +12,7 @@
 #include "scoring.h"
 
 #include "featurelines/errors.h"
+#include "featurelines/io.h"
 #include "featurelines/parameters.h"
 #include "featurelines/pipeline.h"
 #include "featurelines/tools/evaluation.h"
@@ -72,6 +73,7 @@ struct Options {
   bool extra_sizes = true;                                // fandisk at 5k and 100k, clean
   bool vcm = true, pca = true;
   std::string out;                                        // empty: print only
+  std::string lines_dir;                                  // empty: our lines not kept
   std::string data = FEATURELINES_DATA_DIR;
   std::string label;
   fl::Parameters params;
@@ -87,6 +89,8 @@ const char* kUsage = R"(usage: featurelines_quality [options]
   --peers vcm,pca     peers to run: vcm, pca, both (default) or none
   --out DIR           write DIR/quality.md, quality.csv, quality_grid.csv
                       (without it, the summary is printed only)
+  --lines-dir DIR     write our lines of every cloud to DIR/CASE_POINTS_NOISE.obj (to
+                      compare runs byte for byte, e.g. --threads 1 against --threads 2)
   --data DIR          the shared models (default: the FEATURELINES_DATA_DIR of the build)
   --label TEXT        a tag written into every CSV row (for scripted sweeps)
   --list              list the cases and exit
@@ -180,6 +184,8 @@ Options parse(int argc, char** argv) {
               std::find(v.begin(), v.end(), "both") != v.end();
     } else if (a == "--out") {
       o.out = need(i);
+    } else if (a == "--lines-dir") {
+      o.lines_dir = need(i);
     } else if (a == "--data") {
       o.data = need(i);
     } else if (a == "--label") {
@@ -352,6 +358,13 @@ CloudResult run_cloud(const bench::Case& c, const bench::Cloud& cloud, const Opt
     r.ours_vertices = res.lines.n_vertices();
     r.ours.output = r.ours_vertices;
     r.ours_edges = res.lines.n_edges();
+    if (!o.lines_dir.empty()) {
+      std::filesystem::create_directories(o.lines_dir);
+      std::ostringstream name;
+      name << o.lines_dir << "/" << c.name << "_" << cloud.size << "_" << cloud.noise * 100
+           << ".obj";
+      fl::write_lines_obj(name.str(), res.lines);
+    }
     if (r.point_truth) {
       r.ours.score = bench::score_lines_against_points(res.lines, c.truth_points, cloud.tau);
     } else {

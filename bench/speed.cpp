@@ -47,13 +47,15 @@ struct Options {
   std::string scratch;
   std::string out;
   std::size_t vcm_size = 100000;
+  std::size_t memory_size = 10000000;  // one run for the peak memory (0: none)
   int threads = 2;
   int repeats = 3;  // the CLI runs per size; the table keeps the fastest wall time
 };
 
 const char* const kUsage =
     "usage: featurelines_speed --cli PATH --scratch DIR [--out FILE.md] [--sizes N,N,...]\n"
-    "                          [--threads T] [--repeats R] [--vcm-size N (0: none)]\n";
+    "                          [--threads T] [--repeats R] [--vcm-size N (0: none)]\n"
+    "                          [--memory-size N (0: none)]\n";
 
 std::vector<std::size_t> parse_sizes(const std::string& text) {
   std::vector<std::size_t> sizes;
@@ -182,6 +184,7 @@ int main(int argc, char** argv) {
     else if (a == "--threads") o.threads = std::stoi(value());
     else if (a == "--repeats") o.repeats = std::max(1, std::stoi(value()));
     else if (a == "--vcm-size") o.vcm_size = std::stoull(value());
+    else if (a == "--memory-size") o.memory_size = std::stoull(value());
     else {
       std::fprintf(stderr, "unknown option %s\n%s", a.c_str(), kUsage);
       return 2;
@@ -214,7 +217,8 @@ int main(int argc, char** argv) {
     std::string summary;
   };
   std::vector<Row> rows;
-  for (std::size_t n : o.sizes) {
+  // The cloud of n points, sampled once and kept in the scratch directory.
+  const auto sampled_cloud = [&](std::size_t n) {
     const std::string ply = o.scratch + "/fandisk_" + std::to_string(n) + ".ply";
     if (!file_exists(ply)) {
       std::printf("sampling %zu points -> %s\n", n, ply.c_str());
@@ -222,6 +226,10 @@ int main(int argc, char** argv) {
       const auto pts = featurelines::tools::sample_surface(fandisk, n, /*seed=*/n);
       featurelines::write_point_cloud_ply(ply, pts);
     }
+    return ply;
+  };
+  for (std::size_t n : o.sizes) {
+    const std::string ply = sampled_cloud(n);
     Row row{n, {}, {}, {}};
     row.best.wall = 1e300;
     for (int rep = 0; rep < o.repeats; ++rep) {
@@ -314,6 +322,29 @@ int main(int argc, char** argv) {
 #else
     md << "\n(CGAL not found at build time: no VCM comparison.)\n";
 #endif
+  }
+
+  if (o.memory_size > 0) {
+    // The memory goal at scale: one run (minutes of sampling the first time, then about
+    // two seconds per million points).
+    const std::size_t n = o.memory_size;
+    const std::string ply = sampled_cloud(n);
+    const Run r = run_child({o.cli, ply, "-o", o.scratch + "/lines_" + std::to_string(n) + ".obj",
+                             "--threads", std::to_string(o.threads)},
+                            o.scratch + "/report_" + std::to_string(n) + ".txt");
+    if (r.status != 0) {
+      std::fprintf(stderr, "the CLI failed on %s (status %d)\n", ply.c_str(), r.status);
+      return 1;
+    }
+    const double gib = r.max_rss_kib / (1024.0 * 1024.0);
+    std::printf("N = %zu: %.3f s, peak RSS %.2f GiB\n", n, r.wall, gib);
+    const double bpp =
+        (double(r.max_rss_kib - base_rss_kib) * 1024.0 - 12.0 * double(n)) / double(n);
+    md << "\n## Memory at " << with_commas(n) << " points\n\n"
+       << "One run of the same command (" << o.threads << " threads) on " << with_commas(n)
+       << " fandisk points: peak RSS " << fixed(gib, 2) << " GiB (goal: within 4 GiB), "
+       << fixed(bpp, 0) << " bytes/point above the input, wall " << fixed(r.wall, 3)
+       << " s.\n";
   }
 
   std::cout << "\n" << md.str();

@@ -4,28 +4,13 @@
 #include "featurelines/errors.h"
 #include "featurelines/segment_graph.h"
 
+#include "index_checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace featurelines::detail {
-
-/// An IndexLists is well formed for `list_count` lists with items below `item_bound`.
-inline void check_index_lists(const IndexLists& lists, std::size_t list_count,
-                              std::size_t item_bound, const char* what) {
-  const std::string name(what);
-  if (lists.offsets.size() != list_count + 1)
-    throw InvalidInput(name + ": expected " + std::to_string(list_count) + " lists, got " +
-                       std::to_string(lists.offsets.empty() ? 0 : lists.offsets.size() - 1));
-  if (lists.offsets.front() != 0 || lists.offsets.back() != lists.items.size())
-    throw InvalidInput(name + ": offsets do not span the items");
-  for (std::size_t i = 0; i + 1 < lists.offsets.size(); ++i)
-    if (lists.offsets[i] > lists.offsets[i + 1])
-      throw InvalidInput(name + ": offsets decrease at list " + std::to_string(i));
-  for (Index item : lists.items)
-    if (item >= item_bound)
-      throw InvalidInput(name + ": index " + std::to_string(item) + " is out of range");
-}
 
 /// G_all is consistent: parallel arrays of one length, sorted symmetric neighbour lists
 /// without loops, finite representative points.

@@ -3,6 +3,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "index_checks.h"
 #include "large_buffers.h"
 #include "local_pca.h"
 
@@ -55,10 +56,11 @@ std::vector<Vec3> estimate_normals(const std::vector<Vec3>& points,
   if (neighborhoods.size() != n)
     throw InvalidInput("the neighbourhoods are for " + std::to_string(neighborhoods.size()) +
                        " points but the point cloud has " + std::to_string(n));
-  for (Index q : neighborhoods.items)
-    if (q >= n)
-      throw InvalidInput("a neighbourhood refers to point " + std::to_string(q) +
-                         " of a cloud of " + std::to_string(n) + " points");
+  if (!detail::all_below(neighborhoods.items, n))
+    for (Index q : neighborhoods.items)
+      if (q >= n)
+        throw InvalidInput("a neighbourhood refers to point " + std::to_string(q) +
+                           " of a cloud of " + std::to_string(n) + " points");
 
   std::vector<Vec3> normals = detail::large_vector<Vec3>(n, Vec3(0, 0, 0));
   const std::int64_t count = std::int64_t(n);

@@ -9,6 +9,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "index_checks.h"
 #include "large_buffers.h"
 #include "local_pca.h"
 #include "spatial_order.h"
@@ -201,10 +202,11 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
                        " points but the point cloud has " + std::to_string(n));
   std::size_t k_max = 0;
   for (std::size_t i = 0; i < n; ++i) k_max = std::max(k_max, k_neighbors[i].size());
-  for (Index q : k_neighbors.items)
-    if (q >= n)
-      throw InvalidInput("a neighbour list refers to point " + std::to_string(q) +
-                         " of a cloud of " + std::to_string(n) + " points");
+  if (!detail::all_below(k_neighbors.items, n))
+    for (Index q : k_neighbors.items)
+      if (q >= n)
+        throw InvalidInput("a neighbour list refers to point " + std::to_string(q) +
+                           " of a cloud of " + std::to_string(n) + " points");
 
   // The points are cut into blocks of consecutive indices; a thread takes one block at a
   // time (dynamic: their costs differ) and appends its lists to the block's own buffer; the
