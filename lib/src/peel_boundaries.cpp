@@ -3,7 +3,12 @@
 
 #include "featurelines/errors.h"
 
+#include "spatial_order.h"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace featurelines {
 namespace {
@@ -28,38 +33,55 @@ std::size_t peel_crease_boundaries(const IndexLists& one_rings, const std::vecto
   const double max_cos = std::cos(parameters.min_crease_angle_degrees * M_PI / 180.0);
 
   constexpr Index kNone = ~Index(0);
-  std::vector<Index> seen(n, kNone), frontier, next;
-  std::vector<Index> peeled;
-  for (Index p = 0; p < n; ++p) {
-    const Index a = segment_of[p];
-    if (!large(a)) continue;
-    Index b = kNone;  // the other large segment this point borders, the smallest id
-    for (Index q : one_rings[p]) {
-      const Index s = segment_of[q];
-      if (s != a && large(s) && s < b) b = s;
+  // The scan reads the labels only, so the points are tested in parallel, in blocks whose
+  // peeled points are then taken in block order: the same list for any thread count.
+  constexpr std::size_t kBlock = 16384;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<Index>> peeled_in_block(blocks);
+#pragma omp parallel if (std::int64_t(n) > detail::kParallelMinimum)
+  {
+    // The points met within `rings` steps of p: a few dozen, so a list does.
+    std::vector<Index> visited, frontier, next;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t block = 0; block < std::int64_t(blocks); ++block) {
+      const Index first = Index(std::size_t(block) * kBlock);
+      const Index last = Index(std::min(n, std::size_t(block + 1) * kBlock));
+      for (Index p = first; p < last; ++p) {
+        const Index a = segment_of[p];
+        if (!large(a)) continue;
+        Index b = kNone;  // the other large segment this point borders, the smallest id
+        for (Index q : one_rings[p]) {
+          const Index s = segment_of[q];
+          if (s != a && large(s) && s < b) b = s;
+        }
+        if (b == kNone) continue;
+        // Each side's normal near p: the mean over its points within `rings` 1-ring steps.
+        Vec3 normal_a(0, 0, 0), normal_b(0, 0, 0);
+        frontier.assign(1, p);
+        visited.assign(1, p);
+        add_oriented(normal_a, normals[p]);
+        for (int ring = 0; ring < parameters.rings; ++ring) {
+          next.clear();
+          for (Index u : frontier)
+            for (Index q : one_rings[u])
+              if (std::find(visited.begin(), visited.end(), q) == visited.end()) {
+                visited.push_back(q);
+                next.push_back(q);
+                if (segment_of[q] == a) add_oriented(normal_a, normals[q]);
+                else if (segment_of[q] == b) add_oriented(normal_b, normals[q]);
+              }
+          frontier.swap(next);
+        }
+        const float la = normal_a.norm(), lb = normal_b.norm();
+        if (la == 0 || lb == 0) continue;
+        if (std::abs((normal_a | normal_b) / (la * lb)) <= max_cos)
+          peeled_in_block[std::size_t(block)].push_back(p);
+      }
     }
-    if (b == kNone) continue;
-    // Each side's normal near p: the mean over its points within `rings` 1-ring steps.
-    Vec3 normal_a(0, 0, 0), normal_b(0, 0, 0);
-    frontier.assign(1, p);
-    seen[p] = p;
-    add_oriented(normal_a, normals[p]);
-    for (int ring = 0; ring < parameters.rings; ++ring) {
-      next.clear();
-      for (Index u : frontier)
-        for (Index q : one_rings[u])
-          if (seen[q] != p) {
-            seen[q] = p;
-            next.push_back(q);
-            if (segment_of[q] == a) add_oriented(normal_a, normals[q]);
-            else if (segment_of[q] == b) add_oriented(normal_b, normals[q]);
-          }
-      frontier.swap(next);
-    }
-    const float la = normal_a.norm(), lb = normal_b.norm();
-    if (la == 0 || lb == 0) continue;
-    if (std::abs((normal_a | normal_b) / (la * lb)) <= max_cos) peeled.push_back(p);
   }
+  std::vector<Index> peeled;
+  for (const std::vector<Index>& in_block : peeled_in_block)
+    peeled.insert(peeled.end(), in_block.begin(), in_block.end());
   // Applied after the scan, so the test never sees a half-peeled boundary.
   for (Index p : peeled) {
     --segmentation.segment_size[segment_of[p]];
