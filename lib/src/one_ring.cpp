@@ -212,7 +212,7 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
   // time (dynamic: their costs differ) and appends its lists to the block's own buffer; the
   // buffers are then copied out in block order. So the result is the same for any thread
   // count and schedule, and no n x k scratch array is needed.
-  constexpr std::size_t kBlock = 16384;
+  constexpr std::size_t kBlock = detail::kPointBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<Index>> block_items(blocks);
   std::vector<Index> counts = detail::large_vector<Index>(n);

@@ -35,7 +35,7 @@ std::size_t peel_crease_boundaries(const IndexLists& one_rings, const std::vecto
   constexpr Index kNone = ~Index(0);
   // The scan reads the labels only, so the points are tested in parallel, in blocks whose
   // peeled points are then taken in block order: the same list for any thread count.
-  constexpr std::size_t kBlock = 16384;
+  constexpr std::size_t kBlock = detail::kPointBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<Index>> peeled_in_block(blocks);
 #pragma omp parallel if (std::int64_t(n) > detail::kParallelMinimum)

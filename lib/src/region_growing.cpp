@@ -91,7 +91,7 @@ IndexLists symmetric_adjacency(const IndexLists& one_rings, const Index* rank) {
   // Which 1-ring entries are mutual, and the one-sided pairs (p holds q, q does not hold
   // p), gathered per block of points so that their order does not depend on the schedule.
   std::vector<char> mutual = detail::large_vector<char>(one_rings.items.size());
-  constexpr std::size_t kBlock = 16384;
+  constexpr std::size_t kBlock = detail::kPointBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::pair<Index, Index>>> one_sided(blocks);  // (q, p)
 #pragma omp parallel for schedule(dynamic, 1) if (parallel)

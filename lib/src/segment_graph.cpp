@@ -90,7 +90,7 @@ SegmentGraph build_segment_graph(const std::vector<Vec3>& points, const IndexLis
   // so the work is proportional to the number of 1-ring entries (times a log).
   // The pairs are gathered, sorted and made unique per block of points in parallel (a
   // border repeats its pair many times), then once more over the blocks: the same set.
-  constexpr std::size_t kBlock = 16384;
+  constexpr std::size_t kBlock = detail::kPointBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::uint64_t>> block_pairs(blocks);
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > detail::kParallelMinimum)

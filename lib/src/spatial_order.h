@@ -15,6 +15,11 @@ namespace featurelines::detail {
 /// costs more than it saves there (much more when the cores are shared).
 constexpr std::int64_t kParallelMinimum = 50000;
 
+/// Points per block where per-point results of a parallel loop are gathered per block and
+/// then taken in block order (deterministic for any thread count and schedule): enough
+/// blocks for a dynamic schedule to balance, few enough that their buffers cost nothing.
+constexpr std::size_t kPointBlock = 16384;
+
 /// The points' indices sorted along a Morton (Z-order) curve of their bounding cube, ties
 /// by index. Empty when a coordinate is not finite (then nothing is reordered).
 std::vector<Index> morton_order(const std::vector<Vec3>& points);
