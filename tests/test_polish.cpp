@@ -312,6 +312,48 @@ TEST_CASE("break short cycles: thin long cycles break but round and long ones st
 }
 
 // ---------------------------------------------------------------------------------------
+// remove_spikes_at_junctions
+
+TEST_CASE("spikes at junctions: a chain that reaches the corner over another crease") {
+  // The corner of a cube at the origin: creases along x (0-1-2), y (3-4) and z (5-6).
+  // The y chain's last vertex 4 joins 7, which lies on the x crease, and 7 joins the corner:
+  // the line runs out along x and folds back (the angle at 7 is 51 degrees).
+  const std::vector<Vec3> positions = {P(0, 0), P(1, 0), P(2, 0),  P(0, 2), P(0, 1),
+                                       P(0, 0, 1), P(0, 0, 2), P(0.8, 0)};
+  std::vector<Edge> edges = concat(path({0, 1, 2}), concat(path({3, 4}), path({0, 5, 6})));
+  edges = concat(edges, path({4, 7, 0}));
+  const FeatureGraph g = make_graph(8, edges);
+  REQUIRE(g.degree(0) == 3);
+  const FeatureGraph r = remove_spikes_at_junctions(g, positions, 60);
+  CHECK_FALSE(r.has_vertex(7));
+  CHECK(r.has_edge(4, 0));  // the y chain ends at the corner now
+  CHECK(r.degree(0) == 3);
+  CHECK(r.edge_count() == g.edge_count() - 1);
+  SECTION("a wide angle is a line going on: kept") {
+    CHECK(remove_spikes_at_junctions(g, positions, 40).edges() == g.edges());
+  }
+  SECTION("positions size mismatch throws") {
+    CHECK_THROWS_AS(remove_spikes_at_junctions(g, {P(0, 0)}, 60), InvalidInput);
+  }
+}
+
+TEST_CASE("spikes at junctions: a sharp corner of two creases alone stays") {
+  // Two creases meeting at 30 degrees at vertex 2, no third crease: a real corner.
+  const double a = 30 * M_PI / 180;
+  const std::vector<Vec3> positions = {P(2, 0), P(1, 0), P(0, 0), P(std::cos(a), std::sin(a)),
+                                       P(2 * std::cos(a), 2 * std::sin(a))};
+  const FeatureGraph g = make_graph(5, path({0, 1, 2, 3, 4}));
+  CHECK(remove_spikes_at_junctions(g, positions, 60).edges() == g.edges());
+  SECTION("the same corner next to a junction of two other chains stays too: the angle is at "
+          "the junction, not at a degree-2 vertex") {
+    std::vector<Vec3> more = positions;
+    more.push_back(P(0, -1));
+    const FeatureGraph h = make_graph(6, concat(path({0, 1, 2, 3, 4}), path({2, 5})));
+    CHECK(remove_spikes_at_junctions(h, more, 60).edges() == h.edges());
+  }
+}
+
+// ---------------------------------------------------------------------------------------
 // refine_vertices
 
 namespace {

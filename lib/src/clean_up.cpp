@@ -148,3 +148,27 @@ FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positio
 }
 
 }  // namespace featurelines
+
+namespace featurelines {
+
+FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
+                                        double max_angle_degrees) {
+  if (positions.size() != graph.slot_count())
+    throw InvalidInput("remove_spikes_at_junctions: one position per graph vertex slot is needed");
+  if (!(max_angle_degrees > 0)) return graph;
+  const double min_cos = std::cos(max_angle_degrees * M_PI / 180.0);
+  for (Index v : graph.vertices()) {
+    if (graph.degree(v) != 2) continue;
+    const Index u = graph.neighbors(v)[0], w = graph.neighbors(v)[1];
+    if (graph.degree(u) < 3 && graph.degree(w) < 3) continue;
+    const Vec3 a = positions[u] - positions[v], b = positions[w] - positions[v];
+    const double la = a.norm(), lb = b.norm();
+    if (!(la > 0 && lb > 0)) continue;
+    if ((a | b) / (la * lb) <= min_cos) continue;  // a wide angle: the line goes on
+    graph.remove_vertex(v);
+    if (!graph.has_edge(u, w)) graph.add_edge(u, w);
+  }
+  return graph;
+}
+
+}  // namespace featurelines

@@ -15,10 +15,6 @@ FeatureGraph clean_up(FeatureGraph graph, int min_component_size, int long_branc
 
 namespace featurelines {
 
-/// Ours: breaks the spurious cycles left where two parallel chains of segments were joined
-/// along one crease. Longest edges first: an edge is removed when it closes a cycle of at
-/// most `max_cycle_edges` edges that has at most 4 edges or is thin (isoperimetric quotient
-/// below 0.1). Round cycles, such as the rim of a small hole, stay.
 /// Ours: merges vertices closer than `radius` (greedily, in index order, each cluster
 /// around its first vertex, so clusters never chain along a line), at the mean of their
 /// positions; edges follow their ends and collapse where both ends merge. Two chains of
@@ -26,7 +22,21 @@ namespace featurelines {
 FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positions,
                                   double radius);
 
+/// Ours: breaks the spurious cycles left where two parallel chains of segments were joined
+/// along one crease. Longest edges first: an edge is removed when it closes a cycle of at
+/// most `max_cycle_edges` edges that has at most 4 edges or is thin (isoperimetric quotient
+/// below 0.1). Round cycles, such as the rim of a small hole, stay.
 FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& positions,
                                 int max_cycle_edges);
+
+/// Ours: removes the spikes next to junctions. Where three creases meet, the chain of one
+/// may reach the corner through a vertex that lies on another crease: the line runs out
+/// along that crease and folds back to the junction, and the corner's loop is broken for
+/// the crease it skipped. A vertex of degree 2 whose two edges meet at less than
+/// `max_angle_degrees`, one of its neighbours being a junction (degree >= 3), is removed and
+/// its neighbours joined. Vertices in index order; a true sharp corner where only two
+/// creases meet is not next to a junction and stays.
+FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
+                                        double max_angle_degrees);
 
 }  // namespace featurelines
