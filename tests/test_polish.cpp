@@ -1,5 +1,6 @@
 // Step 7 (ours): refine_vertices, merge_close_vertices, break_short_cycles, close_gaps,
-// median_edge_length, and the noise estimate behind NormalEstimation::automatic.
+// remove_spikes_at_junctions, slide_junctions_to_corners, median_edge_length, and the noise
+// estimate behind NormalEstimation::automatic.
 #include "featurelines/clean_up.h"
 #include "featurelines/close_gaps.h"
 #include "featurelines/errors.h"
@@ -351,6 +352,34 @@ TEST_CASE("spikes at junctions: a sharp corner of two creases alone stays") {
     const FeatureGraph h = make_graph(6, concat(path({0, 1, 2, 3, 4}), path({2, 5})));
     CHECK(remove_spikes_at_junctions(h, more, 60).edges() == h.edges());
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// slide_junctions_to_corners
+
+TEST_CASE("slide junctions: a chain attached short of the corner slides into it") {
+  // Corner 0 of creases along x (0-1-2), z (0-3-4) and y (5-6); the y chain's end 6 is
+  // attached to 1, one edge along x from the corner, though it is nearer to the corner.
+  const std::vector<Vec3> positions = {P(0, 0),    P(1, 0), P(2, 0),  P(0, 0, 1),
+                                       P(0, 0, 2), P(0, 2), P(0, 0.9)};
+  const FeatureGraph g =
+      make_graph(7, concat(concat(path({0, 1, 2}), path({0, 3, 4})), path({5, 6, 1})));
+  const FeatureGraph r = slide_junctions_to_corners(g, positions);
+  CHECK(r.has_edge(6, 0));
+  CHECK_FALSE(r.has_edge(6, 1));
+  CHECK(r.degree(0) == 3);  // the junction is the corner now
+  CHECK(r.degree(1) == 2);  // and the x chain runs straight through 1
+  CHECK(r.edge_count() == g.edge_count());
+  SECTION("positions size mismatch throws") {
+    CHECK_THROWS_AS(slide_junctions_to_corners(g, {P(0, 0)}), InvalidInput);
+  }
+}
+
+TEST_CASE("slide junctions: a perpendicular T and a chain through the corner stay") {
+  // A stem 3-4 meets the line 0-1-2 at 1 square on: nearer to 1 than to 0 or 2.
+  const std::vector<Vec3> positions = {P(-1, 0), P(0, 0), P(1, 0), P(0, 2), P(0, 1)};
+  const FeatureGraph g = make_graph(5, concat(path({0, 1, 2}), path({3, 4, 1})));
+  CHECK(slide_junctions_to_corners(g, positions).edges() == g.edges());
 }
 
 // ---------------------------------------------------------------------------------------

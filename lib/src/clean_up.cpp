@@ -172,3 +172,47 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Ve
 }
 
 }  // namespace featurelines
+
+namespace featurelines {
+
+FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Vec3>& positions) {
+  if (positions.size() != graph.slot_count())
+    throw InvalidInput("slide_junctions_to_corners: one position per graph vertex slot is needed");
+  auto distance = [&](Index a, Index b) { return (positions[a] - positions[b]).norm(); };
+  auto direction_cos = [&](Index j, Index a, Index b) {
+    const Vec3 u = positions[a] - positions[j], w = positions[b] - positions[j];
+    const double lu = u.norm(), lw = w.norm();
+    return lu > 0 && lw > 0 ? double(u | w) / (lu * lw) : 1.0;
+  };
+  // Junctions to look at, in index order; a junction a chain slid to is looked at next.
+  std::vector<Index> pending;
+  for (Index v : graph.vertices())
+    if (graph.degree(v) == 3) pending.push_back(v);
+  std::reverse(pending.begin(), pending.end());  // popped from the back: index order
+  while (!pending.empty()) {
+    const Index j = pending.back();
+    pending.pop_back();
+    if (graph.degree(j) != 3) continue;
+    const std::vector<Index> nb = graph.neighbors(j);
+    // The through pair: the two neighbours whose directions are most opposite.
+    int attached = 0;
+    double most_opposite = 2;
+    for (int i = 0; i < 3; ++i) {
+      const double c = direction_cos(j, nb[(i + 1) % 3], nb[(i + 2) % 3]);
+      if (c < most_opposite) {
+        most_opposite = c;
+        attached = i;
+      }
+    }
+    const Index a = nb[attached];
+    const Index b1 = nb[(attached + 1) % 3], b2 = nb[(attached + 2) % 3];
+    const Index b = distance(a, b1) <= distance(a, b2) ? b1 : b2;
+    if (!(distance(a, b) < distance(a, j)) || graph.has_edge(a, b)) continue;
+    graph.remove_edge(a, j);
+    graph.add_edge(a, b);
+    pending.push_back(b);
+  }
+  return graph;
+}
+
+}  // namespace featurelines

@@ -39,4 +39,11 @@ FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& pos
 FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
                                         double max_angle_degrees);
 
+/// Ours: slides the junctions into the corners. At a junction of degree 3, two neighbours
+/// continue each other (the most opposite directions) and the third is a chain attached
+/// there; when that chain's vertex is nearer to one of the two than to the junction, the
+/// chain was attached short of the corner: its edge moves to that neighbour, and again from
+/// there while it gets shorter. Every move shortens an edge, so it ends.
+FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Vec3>& positions);
+
 }  // namespace featurelines
