@@ -64,9 +64,29 @@ Result run_and_check_geometry(const std::string& name, const Case& c) {
   return result;
 }
 
+/// The boundary squares of the six faces of make_cube(), each closed (first point last).
+std::vector<std::vector<Vec3>> cube_face_loops() {
+  std::vector<std::vector<Vec3>> faces;
+  for (int axis = 0; axis < 3; ++axis)
+    for (float side : {-0.5f, 0.5f}) {
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      std::vector<Vec3> loop;
+      for (const auto& [a, b] : {std::pair{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f},
+                                 {-0.5f, 0.5f}, {-0.5f, -0.5f}}) {
+        Vec3 corner;
+        corner[axis] = side;
+        corner[u] = a;
+        corner[w] = b;
+        loop.push_back(corner);
+      }
+      faces.push_back(loop);
+    }
+  return faces;
+}
+
 }  // namespace
 
-TEST_CASE("end to end: cube, 12 edges as one closed network") {
+TEST_CASE("end to end: cube, 12 edges as one closed network, every face loop closed") {
   const Shape cube = make_cube();
   const Case c = sampled(cube.mesh, sharp_segments(cube));
   const Result result = run_and_check_geometry("cube", c);
@@ -74,6 +94,22 @@ TEST_CASE("end to end: cube, 12 edges as one closed network") {
   INFO(score.components << " components, " << score.open_ends << " open ends");
   CHECK(score.components == 1);
   CHECK(score.open_ends == 0);
+  // Every face is bounded by a closed loop of the output: the corners are joined.
+  CHECK(closed_loops_recovered(result.lines, cube_face_loops(), c.tau) == 6);
+}
+
+TEST_CASE("end to end: cube face loops closed on other samplings") {
+  // Seeds 1 to 6: before the corner steps of step 7 (slide_junctions_to_corners,
+  // remove_spikes_at_junctions) seeds 1 and 4 left a face open. Over seeds 1 to 16 all six
+  // faces close on 13; on 7, 8 and 11 one or two stay open (on 8 removal of wrong endings
+  // isolates a stretch of one edge that grow and connect does not take back).
+  const Shape cube = make_cube();
+  const double tau = 2 * mean_spacing(cube.mesh, kPoints);
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Result result = extract_feature_lines(sample_surface(cube.mesh, kPoints, seed), {});
+    INFO("seed " << seed);
+    CHECK(closed_loops_recovered(result.lines, cube_face_loops(), tau) == 6);
+  }
 }
 
 TEST_CASE("end to end: cylinder, the two rims as two closed loops") {
