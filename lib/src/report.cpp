@@ -44,7 +44,7 @@ std::string format_table1(const Report& r) {
   }
   return header + row("Edges", edges) + row("Vertices", vertices) + normals + noise +
          "* ours, not in the paper: step 7, vertices on the crease, parallel chains merged, gaps "
-         "closed\n";
+         "closed, corners joined\n";
 }
 
 std::string format_table2(const Report& r) {
