@@ -338,6 +338,23 @@ TEST_CASE("spikes at junctions: a chain that reaches the corner over another cre
   }
 }
 
+TEST_CASE("spikes at junctions: a fold two edges from the junction goes, and the one it leaves") {
+  // Junction 0 (creases along x: 0-1-2, z: 0-3-4); the y chain 5-6 reaches it over 7 and 8,
+  // both on the x crease: at 8 the line folds back (32 degrees), two edges from 0; once 8 is
+  // gone, 7 is the fold next to the junction (51 degrees).
+  const std::vector<Vec3> positions = {P(0, 0),      P(1, 0),   P(2, 0),
+                                       P(0, 0, 1),   P(0, 0, 2), P(0, 1.5),
+                                       P(0, 0.5),    P(0.4, 0),  P(0.8, 0)};
+  std::vector<Edge> edges = concat(path({0, 1, 2}), path({0, 3, 4}));
+  edges = concat(edges, path({5, 6, 8, 7, 0}));
+  const FeatureGraph g = make_graph(9, edges);
+  const FeatureGraph r = remove_spikes_at_junctions(g, positions, 60);
+  CHECK_FALSE(r.has_vertex(8));
+  CHECK_FALSE(r.has_vertex(7));
+  CHECK(r.has_edge(6, 0));
+  CHECK(r.degree(0) == 3);
+}
+
 TEST_CASE("spikes at junctions: a sharp corner of two creases alone stays") {
   // Two creases meeting at 30 degrees at vertex 2, no third crease: a real corner.
   const double a = 30 * M_PI / 180;

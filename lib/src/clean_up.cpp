@@ -157,16 +157,30 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Ve
     throw InvalidInput("remove_spikes_at_junctions: one position per graph vertex slot is needed");
   if (!(max_angle_degrees > 0)) return graph;
   const double min_cos = std::cos(max_angle_degrees * M_PI / 180.0);
-  for (Index v : graph.vertices()) {
-    if (graph.degree(v) != 2) continue;
-    const Index u = graph.neighbors(v)[0], w = graph.neighbors(v)[1];
-    if (graph.degree(u) < 3 && graph.degree(w) < 3) continue;
-    const Vec3 a = positions[u] - positions[v], b = positions[w] - positions[v];
-    const double la = a.norm(), lb = b.norm();
-    if (!(la > 0 && lb > 0)) continue;
-    if ((a | b) / (la * lb) <= min_cos) continue;  // a wide angle: the line goes on
-    graph.remove_vertex(v);
-    if (!graph.has_edge(u, w)) graph.add_edge(u, w);
+  // Within two edges of a junction: the spike's neighbour may itself be a spike's leftover.
+  auto near_junction = [&](Index v) {
+    for (Index u : graph.neighbors(v)) {
+      if (graph.degree(u) >= 3) return true;
+      for (Index w : graph.neighbors(u))
+        if (w != v && graph.degree(w) >= 3) return true;
+    }
+    return false;
+  };
+  // Passes in index order until none removes a vertex: removing one can make its
+  // neighbour a spike.
+  for (bool removed = true; removed;) {
+    removed = false;
+    for (Index v : graph.vertices()) {
+      if (graph.degree(v) != 2 || !near_junction(v)) continue;
+      const Index u = graph.neighbors(v)[0], w = graph.neighbors(v)[1];
+      const Vec3 a = positions[u] - positions[v], b = positions[w] - positions[v];
+      const double la = a.norm(), lb = b.norm();
+      if (!(la > 0 && lb > 0)) continue;
+      if ((a | b) / (la * lb) <= min_cos) continue;  // a wide angle: the line goes on
+      graph.remove_vertex(v);
+      if (!graph.has_edge(u, w)) graph.add_edge(u, w);
+      removed = true;
+    }
   }
   return graph;
 }

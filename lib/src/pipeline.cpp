@@ -170,6 +170,7 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
     GapClosingParameters closing;
     closing.max_gap = gp.gap_closing_factor * median_edge_length(graph, positions);
     graph = close_gaps(std::move(graph), positions, closing);
+    graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
     graph = slide_junctions_to_corners(std::move(graph), positions);
     graph = remove_spikes_at_junctions(std::move(graph), positions, 60);
     graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);

@@ -29,13 +29,13 @@ FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positio
 FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& positions,
                                 int max_cycle_edges);
 
-/// Ours: removes the spikes next to junctions. Where three creases meet, the chain of one
-/// may reach the corner through a vertex that lies on another crease: the line runs out
-/// along that crease and folds back to the junction, and the corner's loop is broken for
-/// the crease it skipped. A vertex of degree 2 whose two edges meet at less than
-/// `max_angle_degrees`, one of its neighbours being a junction (degree >= 3), is removed and
-/// its neighbours joined. Vertices in index order; a true sharp corner where only two
-/// creases meet is not next to a junction and stays.
+/// Ours: removes the spikes near junctions. Where three creases meet, the chain of one may
+/// reach the corner through vertices that lie on another crease: the line runs out along
+/// that crease and folds back, and the corner's loop is broken for the crease it skipped.
+/// A vertex of degree 2 whose two edges meet at less than `max_angle_degrees`, within two
+/// edges of a junction (degree >= 3), is removed and its neighbours joined; passes in index
+/// order repeat while one removes a vertex (the neighbour may become a spike). A true sharp
+/// corner where only two creases meet is not near a junction and stays.
 FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
                                         double max_angle_degrees);
 
