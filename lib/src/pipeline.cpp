@@ -157,7 +157,8 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
 
   // Step 7, ours: the paper's G_clean ends at the representative points of the segments.
   // Move them onto the crease, merge the parallel chains this makes coincide, break the
-  // thin cycles they leave, close the remaining gaps by direction, and clean up again.
+  // thin cycles they leave, close the remaining gaps by direction, clean up, join the
+  // chains at the corners where three creases meet, and clean up again.
   // New corner vertices get positions after the representative points.
   std::vector<Vec3> positions = g_all.representative_point;
   if (gp.polish) {
