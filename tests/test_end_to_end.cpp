@@ -99,13 +99,12 @@ TEST_CASE("end to end: cube, 12 edges as one closed network, every face loop clo
 }
 
 TEST_CASE("end to end: cube face loops closed on other samplings") {
-  // Seeds 1 to 16 but 8: before the corner steps of step 7 (slide_junctions_to_corners,
-  // remove_spikes_at_junctions) 6 of these 15 left a face open. On seed 8 removal of wrong
-  // endings isolates a stretch of one edge that grow and connect does not take back.
+  // Seeds 1 to 16: before the corner steps of step 7 (slide_junctions_to_corners,
+  // remove_spikes_at_junctions) 7 of them left a face open; seed 8 also needs the repeated
+  // removal of one-edge wrong endings (without it a stretch of one edge is missing).
   const Shape cube = make_cube();
   const double tau = 2 * mean_spacing(cube.mesh, kPoints);
   for (std::uint64_t seed = 1; seed <= 16; ++seed) {
-    if (seed == 8) continue;
     const Result result = extract_feature_lines(sample_surface(cube.mesh, kPoints, seed), {});
     INFO("seed " << seed);
     CHECK(closed_loops_recovered(result.lines, cube_face_loops(), tau) == 6);

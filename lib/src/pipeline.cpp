@@ -144,6 +144,15 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   report.g_pruned_branches = size_of(graph);
 
   graph = remove_wrong_endings(std::move(graph), g_all.representative_point, gp.long_branch);
+  if (gp.polish) {
+    // Ours (with step 7): Algorithm 3 is one pass in index order, so a removal can leave a
+    // one-edge tail that folds back where a vertex was already passed; grow and connect would
+    // then grow from it backwards. Passes for one-edge tails until none is left.
+    for (std::size_t before = graph.edge_count() + 1; graph.edge_count() != before;) {
+      before = graph.edge_count();
+      graph = remove_wrong_endings(std::move(graph), g_all.representative_point, 2);
+    }
+  }
   report.seconds_wrong_endings = clock.next(0.93, "grow and connect");
   report.g_grown_wrong_endings = size_of(graph);
 

@@ -75,7 +75,9 @@ struct GraphParameters {
   double max_new_edge_factor = 3.0;
   /// Step 7 (ours, not in the paper): move the line vertices onto the crease
   /// (refine_vertices.h), merge the chains that then coincide, break thin cycles, close gaps
-  /// by direction (close_gaps.h), clean up again. false gives the paper's G_clean.
+  /// by direction (close_gaps.h), join the chains at corners, clean up again; and, in step 5,
+  /// repeat the removal of one-edge wrong endings until none is left. false gives the
+  /// paper's G_clean.
   bool polish = true;
   /// Step 7: line ends closer than this factor times the median edge length are joined by
   /// direction. 0 disables gap closing.
