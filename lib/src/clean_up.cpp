@@ -30,10 +30,6 @@ FeatureGraph clean_up(FeatureGraph graph, int min_component_size, int long_branc
   return graph;
 }
 
-}  // namespace featurelines
-
-namespace featurelines {
-
 FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& positions,
                                 int max_cycle_edges) {
   if (positions.size() != graph.slot_count())
@@ -101,10 +97,6 @@ FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& pos
   return graph;
 }
 
-}  // namespace featurelines
-
-namespace featurelines {
-
 FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positions,
                                   double radius) {
   if (positions.size() != graph.slot_count())
@@ -147,10 +139,6 @@ FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positio
   return merged;
 }
 
-}  // namespace featurelines
-
-namespace featurelines {
-
 FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
                                         double max_angle_degrees) {
   if (positions.size() != graph.slot_count())
@@ -184,10 +172,6 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Ve
   }
   return graph;
 }
-
-}  // namespace featurelines
-
-namespace featurelines {
 
 FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Vec3>& positions) {
   if (positions.size() != graph.slot_count())

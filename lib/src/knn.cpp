@@ -213,6 +213,22 @@ void radix_sort(std::vector<KeyIndex>& a, int bits) {
   }
 }
 
+/// The bounding cube of the points: its low corner and its edge (1 for a single point).
+/// False when a coordinate is not finite.
+bool bounding_cube(const std::vector<Vec3>& points, double lo[3], double& extent) {
+  double hi[3];
+  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = points[0][d];
+  for (const Vec3& p : points)
+    for (int d = 0; d < 3; ++d) {
+      if (!std::isfinite(p[d])) return false;
+      lo[d] = std::min(lo[d], double(p[d]));
+      hi[d] = std::max(hi[d], double(p[d]));
+    }
+  extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (!(extent > 0)) extent = 1;
+  return true;
+}
+
 struct GridPoint {
   float x, y, z;
   Index id;  ///< index in the input
@@ -362,17 +378,7 @@ class Grid {
   /// False when the grid cannot be used (a non-finite coordinate): the tree does it all.
   bool build(const std::vector<Vec3>& points) {
     const std::size_t n = points.size();
-    double lo[3], hi[3];
-    for (int d = 0; d < 3; ++d) lo[d] = hi[d] = points[0][d];
-    for (const Vec3& p : points)
-      for (int d = 0; d < 3; ++d) {
-        if (!std::isfinite(p[d])) return false;
-        lo[d] = std::min(lo[d], double(p[d]));
-        hi[d] = std::max(hi[d], double(p[d]));
-      }
-    extent_ = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-    if (!(extent_ > 0)) extent_ = 1;
-    for (int d = 0; d < 3; ++d) lo_[d] = lo[d];
+    if (!bounding_cube(points, lo_, extent_)) return false;
     cell_size_ = choose_cell_size(points);
     cells_per_axis_ = std::min<std::int64_t>(std::int64_t(1) << kBits,
                                              std::int64_t(extent_ / cell_size_) + 1);
@@ -681,16 +687,8 @@ void tree_neighbors(const std::vector<Vec3>& points, std::size_t kk,
 std::vector<Index> detail::morton_order(const std::vector<Vec3>& points) {
   const std::size_t n = points.size();
   if (n == 0) return {};
-  double lo[3], hi[3];
-  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = points[0][d];
-  for (const Vec3& p : points)
-    for (int d = 0; d < 3; ++d) {
-      if (!std::isfinite(p[d])) return {};
-      lo[d] = std::min(lo[d], double(p[d]));
-      hi[d] = std::max(hi[d], double(p[d]));
-    }
-  double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (!(extent > 0)) extent = 1;
+  double lo[3], extent = 1;
+  if (!bounding_cube(points, lo, extent)) return {};
   // 10 bits per axis (three radix passes): the order only has to keep neighbours close
   // in memory; the results never depend on it (ties go by input index).
   constexpr int kOrderBits = 10;

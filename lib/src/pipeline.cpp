@@ -147,7 +147,8 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   if (gp.polish) {
     // Ours (with step 7): Algorithm 3 is one pass in index order, so a removal can leave a
     // one-edge tail that folds back where a vertex was already passed; grow and connect would
-    // then grow from it backwards. Passes for one-edge tails until none is left.
+    // then grow from it backwards. Passes with LONG_BRANCH 2 (tails of one edge; rule 2 as
+    // in every pass) until none removes an edge.
     for (std::size_t before = graph.edge_count() + 1; graph.edge_count() != before;) {
       before = graph.edge_count();
       graph = remove_wrong_endings(std::move(graph), g_all.representative_point, 2);

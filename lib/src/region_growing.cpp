@@ -4,6 +4,7 @@
 #include "featurelines/segmentation.h"
 
 #include "angle_checks.h"
+#include "index_checks.h"
 #include "large_buffers.h"
 #include "spatial_order.h"
 
@@ -212,18 +213,13 @@ Segmentation grow_regions(const IndexLists& one_rings, const std::vector<Vec3>& 
   if (one_rings.size() != n)
     throw InvalidInput("there are " + std::to_string(one_rings.size()) + " 1-rings but " +
                        std::to_string(n) + " normals");
-  for (Index q : one_rings.items)
-    if (q >= n)
-      throw InvalidInput("a 1-ring refers to point " + std::to_string(q) + " of a cloud of " +
-                         std::to_string(n) + " points");
-  detail::check_threshold_angle(parameters.alpha_degrees, "alpha");
-  detail::check_threshold_angle(parameters.beta_degrees, "beta");
-
-  const double pi = std::acos(-1.0);
-  const double cos_alpha = std::cos(parameters.alpha_degrees * pi / 180);
-  const double cos_beta = std::cos(parameters.beta_degrees * pi / 180);
-  return grow_on(symmetric_adjacency(one_rings, nullptr), normals, cos_alpha, cos_beta,
-                 parameters.seed, nullptr);
+  if (!detail::all_below(one_rings.items, n))
+    for (Index q : one_rings.items)
+      if (q >= n)
+        throw InvalidInput("a 1-ring refers to point " + std::to_string(q) + " of a cloud of " +
+                           std::to_string(n) + " points");
+  // The input order is a storage order too: the identity.
+  return detail::grow_regions_ranked(one_rings, normals, parameters, nullptr, nullptr);
 }
 
 Segmentation detail::grow_regions_ranked(const IndexLists& one_rings,

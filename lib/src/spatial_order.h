@@ -35,8 +35,8 @@ IndexLists one_ring_neighborhoods_ranked(const std::vector<Vec3>& points,
 
 /// grow_regions on points stored in another order: position i holds input point rank[i]
 /// (position[rank[i]] == i), the 1-rings (sorted by rank) and normals are in storage
-/// order. The segments, their ids and sizes are those grow_regions gives on the input
-/// order; the labels are per stored point.
+/// order (both null: stored in the input order). The segments, their ids and sizes are
+/// those grow_regions gives on the input order; the labels are per stored point.
 Segmentation grow_regions_ranked(const IndexLists& one_rings, const std::vector<Vec3>& normals,
                                  const SegmentationParameters& parameters, const Index* rank,
                                  const Index* position);
