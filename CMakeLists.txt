@@ -14,10 +14,14 @@ option(FEATURELINES_BUILD_TESTS "Build the Catch2 tests" ON)
 option(FEATURELINES_BUILD_APPS "Build the featurelines command-line program" ON)
 option(FEATURELINES_BUILD_BENCH "Build the benchmarks (the peers need libcgal-dev)" ON)
 option(FEATURELINES_BUILD_PLUGIN "Build the MeshLab 2020.09 filter plugin if MeshLab is found" ON)
+option(FEATURELINES_BUILD_FUZZERS "Build the libFuzzer harnesses of the readers (clang only)" OFF)
 
 # Real models with ground truth live beside the project, never inside it.
 set(FEATURELINES_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder of the shared test models")
+# Bad-input reproducers (see its README), run through the program by test_reliability.
+set(FEATURELINES_RELIABILITY_DIR "${PROJECT_SOURCE_DIR}/../shared/reliability" CACHE PATH
+    "Folder of the shared bad-input reproducers")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -37,4 +41,7 @@ if(FEATURELINES_BUILD_BENCH)
 endif()
 if(FEATURELINES_BUILD_PLUGIN)
   add_subdirectory(plugin)
+endif()
+if(FEATURELINES_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

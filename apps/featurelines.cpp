@@ -39,8 +39,9 @@ std::string usage() {
              "usage: featurelines INPUT [-o LINES.obj] [options]\n"
              "\n"
              "Finds the closed sharp feature lines of a point cloud (Demarsin et al. 2005).\n"
-             "INPUT: .ply, .off, .obj (the vertices are the points) or .xyz/.txt\n"
-             "       (\"x y z\" or \"x y z nx ny nz\" per line, '#' comments).\n"
+             "INPUT: .ply, .off, .obj (the vertices are the points), .las (uncompressed),\n"
+             "       or text .xyz/.txt/.pts/.csv (\"x y z\" per line and further columns:\n"
+             "       normals if unit length, intensity, colours; a header may name them).\n"
              "\n"
              "output:\n"
              "  -o, --output FILE          the feature lines as OBJ (v and l lines)\n"
@@ -298,6 +299,7 @@ featurelines::Rgb segment_color(featurelines::Index segment) {
 
 int run(const Options& o) {
   const featurelines::PointCloud cloud = featurelines::read_point_cloud(o.input);
+  std::printf("read '%s': %s\n", o.input.c_str(), cloud.description.c_str());
   if (o.parameters.segmentation.normals == featurelines::NormalEstimation::input &&
       cloud.normals.empty())
     throw featurelines::InvalidInput("'" + o.input +
@@ -311,8 +313,14 @@ int run(const Options& o) {
       std::fflush(stderr);
       return true;
     };
-  const featurelines::Result result = featurelines::extract_feature_lines(
-      cloud.points, o.parameters, progress, cloud.normals.empty() ? nullptr : &cloud.normals);
+  featurelines::Result result;
+  try {
+    result = featurelines::extract_feature_lines(
+        cloud.points, o.parameters, progress, cloud.normals.empty() ? nullptr : &cloud.normals);
+  } catch (const featurelines::InvalidInput& e) {
+    // The library's sentence is about the cloud; the user also needs to know which file.
+    throw featurelines::InvalidInput("'" + o.input + "': " + e.what());
+  }
   if (show_progress) std::fprintf(stderr, "\r%-47s\r", "");
 
   if (!o.output.empty()) featurelines::write_lines_obj(o.output, result.lines);

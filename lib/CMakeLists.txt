@@ -1,5 +1,16 @@
+# The point-cloud readers, on their own list: the fuzzers (tests/fuzz) compile them alone.
+set(FEATURELINES_READER_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/input.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/ply.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/off.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/obj.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/text.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/las.cpp
+  CACHE INTERNAL "")
+
 # The library: one source per stage of Algorithm 1, plus I/O and the composed pipeline.
 add_library(featurelines
+  ${FEATURELINES_READER_SOURCES}
   src/large_buffers.cpp
   src/knn.cpp
   src/one_ring.cpp
@@ -24,6 +35,7 @@ add_library(featurelines::featurelines ALIAS featurelines)
 target_include_directories(featurelines PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
+target_include_directories(featurelines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(featurelines
   PUBLIC OpenMeshCore
   PRIVATE Eigen3::Eigen nanoflann::nanoflann OpenMP::OpenMP_CXX)

@@ -20,6 +20,8 @@ set(FEATURELINES_TESTS
   test_tools
   test_end_to_end
   test_bad_input
+  test_readers
+  test_reliability
 )
 foreach(name IN LISTS FEATURELINES_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
@@ -27,8 +29,22 @@ foreach(name IN LISTS FEATURELINES_TESTS)
     target_link_libraries(${name} PRIVATE catch_main featurelines featurelines_tools)
     target_compile_definitions(${name} PRIVATE
       FEATURELINES_DATA_DIR="${FEATURELINES_DATA_DIR}"
+      FEATURELINES_RELIABILITY_DIR="${FEATURELINES_RELIABILITY_DIR}"
+      FEATURELINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       FEATURELINES_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
       FEATURELINES_PROGRAM="$<TARGET_FILE:featurelines_cli>")
-    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+    # TIMEOUT: a reader that hangs fails its test instead of stalling the suite.
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
   endif()
 endforeach()
+
+# The reproducers of ../shared/reliability about the pipeline and the outputs (the hidden
+# test case of test_reliability): disabled until the branches fixing them are merged.
+option(FEATURELINES_RELIABILITY_ALL
+       "Also check the pipeline and output reproducers of FEATURELINES_RELIABILITY_DIR" OFF)
+add_test(NAME test_reliability_pipeline_and_outputs
+         COMMAND test_reliability "[pipeline]")
+set_tests_properties(test_reliability_pipeline_and_outputs PROPERTIES TIMEOUT 300)
+if(NOT FEATURELINES_RELIABILITY_ALL)
+  set_tests_properties(test_reliability_pipeline_and_outputs PROPERTIES DISABLED TRUE)
+endif()

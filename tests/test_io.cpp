@@ -1,5 +1,5 @@
-// Reading point clouds and writing lines and points: round trips, malformed input, exact
-// output bytes.
+// Writing lines and points: round trips through the readers, exact output bytes. The
+// readers' own layouts and errors: test_readers.cpp.
 #include "featurelines/errors.h"
 #include "featurelines/io.h"
 
@@ -37,15 +37,6 @@ void require_same_points(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i)
     for (int d = 0; d < 3; ++d) REQUIRE(a[i][d] == b[i][d]);
-}
-
-std::string error_of(const std::string& path) {
-  try {
-    read_point_cloud(path);
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -166,65 +157,11 @@ TEST_CASE("io: xyz text with and without normals") {
   }
 }
 
-TEST_CASE("io: malformed text names the file and the line") {
+TEST_CASE("io: writing into a missing directory is an I/O error") {
   TempDir dir("test_io");
-  const auto path = dir.file("bad.xyz");
-  SECTION("a word") {
-    write_text(path, "1 2 3\n4 five 6\n");
-    const std::string message = error_of(path);
-    CHECK_THAT(message, Catch::Contains("bad.xyz") && Catch::Contains("line 2") &&
-                            Catch::Contains("five"));
-  }
-  SECTION("two numbers") {
-    write_text(path, "1 2 3\n\n# c\n1 2\n");
-    CHECK_THAT(error_of(path), Catch::Contains("line 4") && Catch::Contains("found 2"));
-  }
-  SECTION("seven numbers") {
-    write_text(path, "1 2 3 4 5 6 7\n");
-    CHECK_THAT(error_of(path), Catch::Contains("line 1") && Catch::Contains("more than 6"));
-  }
-  SECTION("normals on some lines only") {
-    write_text(path, "1 2 3 0 0 1\n1 2 3\n");
-    CHECK_THAT(error_of(path), Catch::Contains("line 2"));
-  }
-  SECTION("a number glued to a word") {
-    write_text(path, "1 2 3x\n");
-    CHECK_THAT(error_of(path), Catch::Contains("line 1") && Catch::Contains("3x"));
-  }
-}
-
-TEST_CASE("io: missing, unknown and broken files are I/O errors naming the file") {
-  TempDir dir("test_io");
-  SECTION("missing file, each reader") {
-    for (const char* name : {"nothing.ply", "nothing.off", "nothing.obj", "nothing.xyz"}) {
-      const std::string message = error_of(dir.file(name));
-      CHECK_THAT(message, Catch::Contains(name) && Catch::Contains("cannot open"));
-    }
-  }
-  SECTION("unknown extension") {
-    write_text(dir.file("cloud.stl"), "solid x\n");
-    CHECK_THAT(error_of(dir.file("cloud.stl")), Catch::Contains("cloud.stl") &&
-                                                     Catch::Contains("unknown file type"));
-    write_text(dir.file("noextension"), "1 2 3\n");
-    CHECK_THAT(error_of(dir.file("noextension")), Catch::Contains("unknown file type"));
-    fs::create_directories(dir.file("folder.xyz"));
-    CHECK_THAT(error_of(dir.file("folder.xyz")), Catch::Contains("directory"));
-  }
-  SECTION("garbage in an OpenMesh format") {
-    write_text(dir.file("broken.ply"), "this is not a ply file\n");
-    CHECK_THAT(error_of(dir.file("broken.ply")), Catch::Contains("broken.ply"));
-    write_text(dir.file("broken.off"), "OFF\n3 0 0\n0 0\n");  // truncated
-    CHECK_THAT(error_of(dir.file("broken.off")), Catch::Contains("truncated"));
-    write_text(dir.file("short.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                      "property float y\nproperty float z\nend_header\n1 2 3\n");
-    CHECK_THAT(error_of(dir.file("short.ply")), Catch::Contains("short.ply"));
-    CHECK_THAT(error_of(dir.file("broken.off")), Catch::Contains("broken.off"));
-  }
-  SECTION("writing into a missing directory") {
-    LineMesh lines;
-    CHECK_THROWS_AS(write_lines_obj(dir.file("no/such/dir/lines.obj"), lines), IoError);
-    CHECK_THROWS_AS(write_point_cloud_ply(dir.file("no/such/dir/p.ply"), {}), IoError);
-  }
+  LineMesh lines;
+  CHECK_THROWS_AS(write_lines_obj(dir.file("no/such/dir/lines.obj"), lines), IoError);
+  CHECK_THROWS_AS(write_point_cloud_ply(dir.file("no/such/dir/p.ply"), {}), IoError);
 }
 
 TEST_CASE("io: the obj writer's exact text for a tiny mesh") {

@@ -15,12 +15,37 @@ namespace featurelines {
 struct PointCloud {
   std::vector<Vec3> points;
   std::vector<Vec3> normals;  ///< empty when the file has none
+  /// What was read, for the user: the format, the count and which columns or properties
+  /// became the coordinates and normals, e.g. "binary little-endian PLY: 2000 vertices,
+  /// x y z (float32) with normals nx ny nz (float32)".
+  std::string description;
 };
 
-/// Reads the vertices of a PLY, OFF or OBJ file (through OpenMesh; faces are ignored) or a
-/// plain text file of "x y z [nx ny nz]" lines (.xyz, .txt).
-/// \throw IoError if the file is missing, unreadable, malformed or of an unknown type.
-PointCloud read_point_cloud(const std::string& path);
+/// Choices for the readers; the defaults detect everything.
+struct ReadOptions {
+  /// Text files only (.xyz .txt .pts .csv): the meaning of each column, separated by
+  /// spaces or commas, e.g. "x y z nx ny nz" or "x y z intensity r g b". x, y and z are
+  /// required; nx ny nz are taken as normals (and must be unit length); any other name,
+  /// or "-", is a column that is read, checked and ignored. Empty: detect the layout from
+  /// a header line or from the values.
+  std::string text_columns;
+};
+
+/// Reads the points (and normals, where the file has them) of a regular file, by its
+/// extension:
+/// - .ply: ASCII, binary little- or big-endian; the "vertex" element's x y z (and nx ny nz)
+///   of any scalar type; other properties, lists and elements are skipped;
+/// - .off (also NOFF, COFF, STOFF): the vertices, faces are not read;
+/// - .obj: the "v" lines (and "vn" lines when there is one per "v" and no face);
+/// - .xyz .txt .pts .csv: text, one point per line, columns detected (x y z; x y z nx ny nz
+///   when those three are unit length; x y z intensity; x y z r g b; ...), a header line
+///   naming the columns, .pts count lines, csv with ',' or ';', '#' comments;
+/// - .las: LAS 1.0-1.4, point data record formats 0-10, scale and offset applied.
+/// Compressed LAZ and E57 are refused with a hint how to convert them.
+/// \throw IoError, one sentence naming the file (and line) and what is wrong, if the file is
+/// missing or not a regular file, of an unknown type, malformed, truncated, declares more
+/// than it holds, or has a coordinate that is not a finite float.
+PointCloud read_point_cloud(const std::string& path, const ReadOptions& options = ReadOptions{});
 
 /// Writes the lines as OBJ: "v x y z" lines (9 significant digits, so floats read back
 /// exactly), then one "l i j" line (1-based) per edge, in OpenMesh's order.
