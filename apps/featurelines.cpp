@@ -2,139 +2,108 @@
 // The program only parses flags, reads, calls the library and writes: no algorithm here.
 #include "featurelines/errors.h"
 #include "featurelines/io.h"
+#include "featurelines/parameter_table.h"
 #include "featurelines/pipeline.h"
+#include "featurelines/version.h"
 
 #include <unistd.h>
 
-#include <algorithm>
-#include <charconv>
-#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <string>
-#include <system_error>
+#include <vector>
 
 namespace {
 
+namespace fl = featurelines;
 using featurelines::Parameters;
 
-/// A default of the usage text, e.g. "8" or "0.5": shortest round form.
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
+/// The text of one option in --help: "  --k N" padded to the help column (or on a line of
+/// its own when longer), then the help wrapped into lines of at most 92 characters.
+std::string option_text(const std::string& option, const std::string& help) {
+  constexpr std::size_t kColumn = 29, kWidth = 92;
+  std::vector<std::string> lines;
+  std::string current;
+  for (std::size_t start = 0; start < help.size();) {
+    std::size_t stop = help.find(' ', start);
+    if (stop == std::string::npos) stop = help.size();
+    const std::string word = help.substr(start, stop - start);
+    if (!current.empty() && kColumn + current.size() + 1 + word.size() > kWidth) {
+      lines.push_back(current);
+      current.clear();
+    }
+    current += (current.empty() ? "" : " ") + word;
+    start = stop + 1;
+  }
+  if (!current.empty()) lines.push_back(current);
+  const std::string indent(kColumn, ' ');
+  std::string text = "  " + option;
+  text += text.size() < kColumn ? std::string(kColumn - text.size(), ' ') : "\n" + indent;
+  for (std::size_t i = 0; i < lines.size(); ++i) text += (i == 0 ? "" : "\n" + indent) + lines[i];
+  return text + "\n";
 }
 
-std::string number(long long value) { return std::to_string(value); }
-
-/// The usage text, with the defaults of a default-constructed Parameters (never hard-coded,
-/// so the text follows the library).
+/// The usage text. The parameters and their defaults come from the library's table
+/// (featurelines/parameter_table.h), never hard-coded here.
 std::string usage() {
-  const Parameters d;
-  const auto& seg = d.segmentation;
-  const auto& graph = d.graph;
-  return std::string(
-             "usage: featurelines INPUT [-o LINES.obj] [options]\n"
-             "\n"
-             "Finds the closed sharp feature lines of a point cloud (Demarsin et al. 2005).\n"
-             "INPUT: .ply, .off, .obj (the vertices are the points) or .xyz/.txt\n"
-             "       (\"x y z\" or \"x y z nx ny nz\" per line, '#' comments).\n"
-             "\n"
-             "output:\n"
-             "  -o, --output FILE          the feature lines as OBJ (v and l lines)\n"
-             "  --report                   print the paper's Table 1 (graph sizes) and Table 2 (times)\n"
-             "  --segments-ply FILE        the points coloured by segment (binary PLY): smooth\n"
-             "                             (large) segments in random colours, small ones black\n"
-             "step 1, segmentation:\n"
-             "  --k N                      neighbours for the 1-ring triangulation (default ") +
-         number(static_cast<long long>(seg.k)) +
-         ")\n"
-         "  --alpha DEG                max normal angle between neighbours of a segment (" +
-         number(seg.alpha_degrees) +
-         ")\n"
-         "  --beta DEG                 max angle to the segment's seed normal (" +
-         number(seg.beta_degrees) +
-         ")\n"
-         "  --normals auto|one_ring|knn|input\n"
-         "                             normal estimation: auto picks one_ring on clean\n"
-         "                             clouds and knn on noisy ones" +
-         (seg.normals == featurelines::NormalEstimation::automatic ? " (default)" : "") +
-         ";\n"
-         "                             PCA of the 1-ring (the paper" +
-         (seg.normals == featurelines::NormalEstimation::one_ring_pca ? ", default" : "") +
-         "),\n"
-         "                             PCA of the k nearest" +
-         (seg.normals == featurelines::NormalEstimation::knn_pca ? " (default)" : "") +
-         ", or the normals in INPUT" +
-         (seg.normals == featurelines::NormalEstimation::input ? " (default)" : "") +
-         "\n"
-         "  --noise-threshold X        auto: noise level above which knn normals are used (" +
-         number(seg.noise_threshold) +
-         ")\n"
-         "  --high-noise-threshold X   auto: noise level above which the 2k nearest give the\n"
-         "                             normals (" +
-         number(seg.high_noise_threshold) +
-         ")\n"
-         "  --seed N                   seed of the region-growing seed choice (" +
-         std::to_string(seg.seed) +
-         ")\n"
-         "steps 2-6, graphs:\n"
-         "  --large-segment-size N     segments smaller than N points are feature candidates;\n"
-         "                             0 = the mean segment size (default " +
-         number(static_cast<long long>(graph.large_segment_size)) +
-         ")\n"
-         "  --large-neighbor-depth N   search depth for large neighbours of a small segment (" +
-         number(static_cast<long long>(graph.large_neighbor_search_depth)) +
-         ")\n"
-         "  --long-branch N            LONG_BRANCH of the branch pruning, in edges (" +
-         number(static_cast<long long>(graph.long_branch)) +
-         ")\n"
-         "  --min-component N          remove components of fewer vertices (" +
-         number(static_cast<long long>(graph.min_component_size)) +
-         ")\n"
-         "  --mst-weights reciprocal|euclidean\n"
-         "                             MST weights between small segments: 1/distance (the\n"
-         "                             paper" +
-         (graph.mst_weights == featurelines::MstWeights::reciprocal_distance ? ", default" : "") +
-         ") or distance" +
-         (graph.mst_weights == featurelines::MstWeights::euclidean_distance ? " (default)" : "") +
-         "\n"
-         "  --max-new-edge-factor X    refuse grown/connected edges longer than X times the\n"
-         "                             median edge; 0 = no limit, the paper (default " +
-         number(graph.max_new_edge_factor) +
-         ")\n"
-         "  --no-peel                  step 1b (ours) off: keep the boundaries between large\n"
-         "                             segments that meet at a shallow crease" +
-         (seg.peel_crease_boundaries ? "" : " (default)") +
-         "\n"
-         "step 7, polishing (ours, not in the paper):\n"
-         "  --no-polish                skip step 7 and output the paper's G_clean: no moving\n"
-         "                             of vertices onto the crease, no merging, no gap closing" +
-         (graph.polish ? "" : " (default)") +
-         "\n"
-         "  --gap-closing-factor X     join line ends closer than X times the median edge by\n"
-         "                             direction; 0 = no gap closing (default " +
-         number(graph.gap_closing_factor) +
-         ")\n"
-         "  --min-crease-angle DEG     drop line vertices where the surfaces on both sides\n"
-         "                             meet at less than DEG degrees; 0 = keep all (" +
-         number(graph.min_crease_angle_degrees) +
-         ")\n"
-         "other:\n"
-         "  --threads N                worker threads, 0 = all cores (default " +
-         number(static_cast<long long>(d.threads)) +
-         "); the result\n"
-         "                             does not depend on it\n"
-         "  -h, --help                 this text\n"
-         "\n"
-         "Exit status: 0 on success, 1 on an error (message on stderr), 2 on bad flags.\n";
+  std::string text =
+      "usage: featurelines INPUT [-o LINES.obj] [options]\n"
+      "\n"
+      "Finds the closed sharp feature lines of a point cloud (Demarsin et al. 2005).\n"
+      "INPUT: .ply, .off, .obj (the vertices are the points) or .xyz/.txt\n"
+      "       (\"x y z\" or \"x y z nx ny nz\" per line, '#' comments).\n"
+      "\n"
+      "output:\n" +
+      option_text("-o, --output FILE", "the feature lines as OBJ (v and l lines)") +
+      option_text("--report", "print the paper's Table 1 (graph sizes) and Table 2 (times)") +
+      option_text("--segments-ply FILE",
+                  "the points coloured by segment (binary PLY): smooth (large) segments in "
+                  "random colours, small ones black");
+  const Parameters defaults;
+  std::string section;
+  for (const fl::ParameterDescriptor& d : fl::parameter_table()) {
+    if (section != d.section) {
+      section = d.section;
+      text += section + ":\n";
+    }
+    const std::string default_text = fl::format_parameter_value(d, d.get(defaults));
+    std::string option = "--" + std::string(d.flag);
+    if (d.kind == fl::ParameterKind::boolean) {
+      option += ", --no-" + std::string(d.flag);
+      text += option_text(option, std::string(d.help) + " (default " +
+                                      (default_text == "true" ? "on" : "off") + ")");
+      continue;
+    }
+    if (d.kind == fl::ParameterKind::choice) {
+      std::string names;
+      for (const fl::ParameterChoice& c : d.choices) names += (names.empty() ? "" : "|") + std::string(c.name);
+      option += " " + names;
+    } else {
+      option += " " + std::string(d.value_name);
+    }
+    // A choice's values are on the option's line already; a number's range is not.
+    const std::string range =
+        d.kind == fl::ParameterKind::choice ? "" : ", " + fl::format_parameter_range(d);
+    text += option_text(option, std::string(d.help) + " (default " + default_text + range + ")");
+  }
+  text += "messages:\n" +
+          option_text("-q, --quiet", "print nothing but errors (and what --report asks for)") +
+          option_text("-v, --verbose",
+                      "also print the parameters used and Tables 1 and 2 on stderr") +
+          option_text("--version", "print the version and exit") +
+          option_text("-h, --help", "this text") +
+          "\nProgress goes to stderr: one updated line on a terminal, one line per step "
+          "otherwise.\n"
+          "Exit status: 0 on success, 1 on an error (message on stderr), 2 on bad flags.\n";
+  return text;
 }
 
 struct UsageError {
   std::string message;
 };
+
+enum class Verbosity { quiet, normal, verbose };
 
 struct Options {
   std::string input;
@@ -142,47 +111,21 @@ struct Options {
   std::string segments_ply;
   bool report = false;
   bool help = false;
+  bool version = false;
+  Verbosity verbosity = Verbosity::normal;
   Parameters parameters;
 };
 
-long long parse_integer(const std::string& flag, const std::string& text, long long lo,
-                        long long hi) {
-  long long value = 0;
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, value);
-  if (r.ec != std::errc() || r.ptr != end || value < lo || value > hi)
-    throw UsageError{flag + " expects an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + text + "'"};
-  return value;
-}
-
-std::uint64_t parse_seed(const std::string& flag, const std::string& text) {
-  std::uint64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, value);
-  if (r.ec != std::errc() || r.ptr != end)
-    throw UsageError{flag + " expects a non-negative integer, got '" + text + "'"};
-  return value;
-}
-
-double parse_real(const std::string& flag, const std::string& text) {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, value);
-  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(value))
-    throw UsageError{flag + " expects a number, got '" + text + "'"};
-  return value;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  auto& seg = o.parameters.segmentation;
-  auto& graph = o.parameters.graph;
-  constexpr long long int_max = std::numeric_limits<int>::max();
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "-h" || arg == "--help") {
       o.help = true;
+      return o;
+    }
+    if (arg == "--version") {
+      o.version = true;
       return o;
     }
     if (arg.size() < 2 || arg[0] != '-') {
@@ -198,84 +141,51 @@ Options parse(int argc, char** argv) {
       arg = arg.substr(0, eq);
       has_inline_value = true;
     }
+    const auto no_value = [&] {
+      if (has_inline_value) throw UsageError{arg + " takes no value"};
+    };
+    const auto next_value = [&] {
+      if (!has_inline_value) {
+        if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
+        value = argv[++i];
+      }
+      return value;
+    };
     if (arg == "--report") {
-      if (has_inline_value) throw UsageError{"--report takes no value"};
+      no_value();
       o.report = true;
-      continue;
-    }
-    if (arg == "--no-peel") {
-      if (has_inline_value) throw UsageError{"--no-peel takes no value"};
-      seg.peel_crease_boundaries = false;
-      continue;
-    }
-    if (arg == "--no-polish") {
-      if (has_inline_value) throw UsageError{"--no-polish takes no value"};
-      graph.polish = false;
-      continue;
-    }
-    static const char* const value_flags[] = {
-        "-o", "--output", "--segments-ply", "--k", "--alpha", "--beta", "--normals", "--noise-threshold", "--high-noise-threshold", "--seed",
-        "--large-segment-size", "--large-neighbor-depth", "--long-branch", "--min-component",
-        "--mst-weights", "--max-new-edge-factor", "--gap-closing-factor", "--min-crease-angle",
-        "--threads"};
-    if (std::find(std::begin(value_flags), std::end(value_flags), arg) == std::end(value_flags))
-      throw UsageError{"unknown option '" + arg + "'"};
-    if (!has_inline_value) {
-      if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
-      value = argv[++i];
-    }
-    if (arg == "-o" || arg == "--output") {
-      o.output = value;
+    } else if (arg == "-q" || arg == "--quiet") {
+      no_value();
+      o.verbosity = Verbosity::quiet;
+    } else if (arg == "-v" || arg == "--verbose") {
+      no_value();
+      o.verbosity = Verbosity::verbose;
+    } else if (arg == "-o" || arg == "--output") {
+      o.output = next_value();
     } else if (arg == "--segments-ply") {
-      o.segments_ply = value;
-    } else if (arg == "--k") {
-      seg.k = static_cast<int>(parse_integer(arg, value, 0, int_max));
-    } else if (arg == "--alpha") {
-      seg.alpha_degrees = parse_real(arg, value);
-    } else if (arg == "--beta") {
-      seg.beta_degrees = parse_real(arg, value);
-    } else if (arg == "--normals") {
-      if (value == "auto") {
-        seg.normals = featurelines::NormalEstimation::automatic;
-      } else if (value == "one_ring") {
-        seg.normals = featurelines::NormalEstimation::one_ring_pca;
-      } else if (value == "knn") {
-        seg.normals = featurelines::NormalEstimation::knn_pca;
-      } else if (value == "input") {
-        seg.normals = featurelines::NormalEstimation::input;
-      } else {
-        throw UsageError{"--normals expects auto, one_ring, knn or input, got '" + value + "'"};
+      o.segments_ply = next_value();
+    } else {
+      // A parameter of the library's table: --FLAG VALUE, or --FLAG / --no-FLAG for a
+      // boolean (--FLAG=VALUE for any).
+      const bool negated = arg.rfind("--no-", 0) == 0;
+      const std::string name = arg.substr(negated ? 5 : 2);
+      const fl::ParameterDescriptor* d = nullptr;
+      if (arg.rfind("--", 0) == 0)
+        for (const fl::ParameterDescriptor& entry : fl::parameter_table())
+          if (name == entry.flag) d = &entry;
+      if (d == nullptr || (negated && d->kind != fl::ParameterKind::boolean))
+        throw UsageError{"unknown option '" + arg + "'"};
+      try {
+        if (d->kind == fl::ParameterKind::boolean && !has_inline_value) {
+          d->set(o.parameters, negated ? 0 : 1);
+        } else if (negated) {
+          throw UsageError{arg + " takes no value"};
+        } else {
+          d->set(o.parameters, fl::parse_parameter_value(*d, next_value(), "--" + name));
+        }
+      } catch (const fl::InvalidInput& e) {
+        throw UsageError{e.what()};
       }
-    } else if (arg == "--high-noise-threshold") {
-      seg.high_noise_threshold = parse_real(arg, value);
-    } else if (arg == "--noise-threshold") {
-      seg.noise_threshold = parse_real(arg, value);
-    } else if (arg == "--seed") {
-      seg.seed = parse_seed(arg, value);
-    } else if (arg == "--large-segment-size") {
-      graph.large_segment_size = static_cast<int>(parse_integer(arg, value, 0, int_max));
-    } else if (arg == "--large-neighbor-depth") {
-      graph.large_neighbor_search_depth = static_cast<int>(parse_integer(arg, value, 0, int_max));
-    } else if (arg == "--long-branch") {
-      graph.long_branch = static_cast<int>(parse_integer(arg, value, 1, int_max));
-    } else if (arg == "--min-component") {
-      graph.min_component_size = static_cast<int>(parse_integer(arg, value, 0, int_max));
-    } else if (arg == "--mst-weights") {
-      if (value == "reciprocal") {
-        graph.mst_weights = featurelines::MstWeights::reciprocal_distance;
-      } else if (value == "euclidean") {
-        graph.mst_weights = featurelines::MstWeights::euclidean_distance;
-      } else {
-        throw UsageError{"--mst-weights expects reciprocal or euclidean, got '" + value + "'"};
-      }
-    } else if (arg == "--max-new-edge-factor") {
-      graph.max_new_edge_factor = parse_real(arg, value);
-    } else if (arg == "--gap-closing-factor") {
-      graph.gap_closing_factor = parse_real(arg, value);
-    } else if (arg == "--min-crease-angle") {
-      graph.min_crease_angle_degrees = parse_real(arg, value);
-    } else if (arg == "--threads") {
-      o.parameters.threads = static_cast<int>(parse_integer(arg, value, 0, 1024));
     }
   }
   if (o.input.empty()) throw UsageError{"no input file"};
@@ -303,17 +213,31 @@ int run(const Options& o) {
     throw featurelines::InvalidInput("'" + o.input +
                                      "' has no normals, which --normals input needs.");
 
+  if (o.verbosity == Verbosity::verbose) {
+    std::string used;
+    for (const fl::ParameterDescriptor& d : fl::parameter_table())
+      used += std::string(used.empty() ? "" : " ") + d.flag + "=" +
+              fl::format_parameter_value(d, d.get(o.parameters));
+    std::fprintf(stderr, "featurelines: parameters: %s\n", used.c_str());
+  }
+
+  // Progress on stderr: on a terminal one line, rewritten in place and cleared at the end;
+  // otherwise (a log, a pipe) one line per step, so that a log shows where a run stopped.
   featurelines::Progress progress;
-  const bool show_progress = ::isatty(STDERR_FILENO) != 0;
-  if (show_progress)
-    progress = [](double fraction, const char* step) {
-      std::fprintf(stderr, "\r[%3d%%] %-40s", static_cast<int>(std::lround(100 * fraction)), step);
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (o.verbosity != Verbosity::quiet)
+    progress = [terminal](double fraction, const char* step) {
+      const int percent = static_cast<int>(std::lround(100 * fraction));
+      if (terminal)
+        std::fprintf(stderr, "\r[%3d%%] %-40s", percent, step);
+      else
+        std::fprintf(stderr, "featurelines: [%3d%%] %s\n", percent, step);
       std::fflush(stderr);
       return true;
     };
   const featurelines::Result result = featurelines::extract_feature_lines(
       cloud.points, o.parameters, progress, cloud.normals.empty() ? nullptr : &cloud.normals);
-  if (show_progress) std::fprintf(stderr, "\r%-47s\r", "");
+  if (progress && terminal) std::fprintf(stderr, "\r%-47s\r", "");
 
   if (!o.output.empty()) featurelines::write_lines_obj(o.output, result.lines);
   if (!o.segments_ply.empty()) {
@@ -327,10 +251,14 @@ int run(const Options& o) {
     featurelines::write_colored_point_cloud_ply(o.segments_ply, cloud.points, colors);
   }
 
-  std::printf("%zu points, %zu segments (%zu small): %zu line vertices, %zu line edges%s%s\n",
-              result.report.point_count, result.report.segment_count,
-              result.report.small_segment_count, result.lines.n_vertices(),
-              result.lines.n_edges(), o.output.empty() ? "" : " -> ", o.output.c_str());
+  if (o.verbosity != Verbosity::quiet)
+    std::printf("%zu points, %zu segments (%zu small): %zu line vertices, %zu line edges%s%s\n",
+                result.report.point_count, result.report.segment_count,
+                result.report.small_segment_count, result.lines.n_vertices(),
+                result.lines.n_edges(), o.output.empty() ? "" : " -> ", o.output.c_str());
+  if (o.verbosity == Verbosity::verbose && !o.report)
+    std::fprintf(stderr, "%s\n%s", featurelines::format_table1(result.report).c_str(),
+                 featurelines::format_table2(result.report).c_str());
   if (o.report)
     std::printf("\n%s\n%s", featurelines::format_table1(result.report).c_str(),
                 featurelines::format_table2(result.report).c_str());
@@ -344,8 +272,13 @@ int main(int argc, char** argv) {
   try {
     options = parse(argc, argv);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "featurelines: %s\n\n%s", e.message.c_str(), usage().c_str());
+    // One line, not the whole usage: the message is what the user needs to see.
+    std::fprintf(stderr, "featurelines: %s (see featurelines --help)\n", e.message.c_str());
     return 2;
+  }
+  if (options.version) {
+    std::printf("featurelines %s\n", featurelines::version_string);
+    return 0;
   }
   if (options.help) {
     std::fputs(usage().c_str(), stdout);

@@ -13,7 +13,7 @@
 
 #include "featurelines/errors.h"
 #include "featurelines/io.h"
-#include "featurelines/parameters.h"
+#include "featurelines/parameter_table.h"
 #include "featurelines/pipeline.h"
 #include "featurelines/tools/evaluation.h"
 #include "featurelines/tools/sampling.h"
@@ -94,14 +94,10 @@ const char* kUsage = R"(usage: featurelines_quality [options]
   --data DIR          the shared models (default: the FEATURELINES_DATA_DIR of the build)
   --label TEXT        a tag written into every CSV row (for scripted sweeps)
   --list              list the cases and exit
- Our parameters (defaults: those of featurelines/parameters.h), the flags of the
- featurelines program, as "--key value", "--key=value" or inside --params:
-  --params "k=15,alpha=10,..."   keys as below without "--", comma- or space-separated
-  --k N  --alpha DEG  --beta DEG  --normals auto|one_ring|knn  --noise-threshold X
-  --high-noise-threshold X  --seed N
-  --large-segment-size N  --large-neighbor-depth N  --long-branch N  --min-component N
-  --mst-weights reciprocal|euclidean  --max-new-edge-factor F  --peel 0|1  --polish 0|1
-  --gap-closing-factor F  --min-crease-angle DEG  --threads N
+ Our parameters (defaults: those of the library), the flags of the featurelines program
+ (featurelines --help) or the field names, as "--key value", "--key=value" or inside
+ --params; booleans take 0/1 (or --no-key):
+  --params "k=15,alpha=10,..."   keys without "--", comma- or space-separated
 )";
 
 std::vector<std::string> split(const std::string& s, const std::string& seps) {
@@ -119,38 +115,12 @@ std::vector<std::string> split(const std::string& s, const std::string& seps) {
   return out;
 }
 
-// The keys are the command-line program's flags without "--" (apps/featurelines.cpp),
-// with a few long aliases; '-' and '_' are the same.
-void set_parameter(fl::Parameters& p, std::string key, const std::string& value) {
-  std::replace(key.begin(), key.end(), '_', '-');
-  const auto as_int = [&] { return std::stoi(value); };
-  const auto as_double = [&] { return std::stod(value); };
-  if (key == "k") p.segmentation.k = as_int();
-  else if (key == "alpha" || key == "alpha-degrees") p.segmentation.alpha_degrees = as_double();
-  else if (key == "beta" || key == "beta-degrees") p.segmentation.beta_degrees = as_double();
-  else if (key == "normals") {
-    if (value == "auto" || value == "automatic") p.segmentation.normals = fl::NormalEstimation::automatic;
-    else if (value == "one_ring" || value == "one_ring_pca") p.segmentation.normals = fl::NormalEstimation::one_ring_pca;
-    else if (value == "knn" || value == "knn_pca") p.segmentation.normals = fl::NormalEstimation::knn_pca;
-    else throw std::invalid_argument("normals must be auto, one_ring or knn (a sampled cloud has no input normals)");
-  } else if (key == "seed") p.segmentation.seed = std::stoull(value);
-  else if (key == "large-segment-size") p.graph.large_segment_size = as_int();
-  else if (key == "large-neighbor-depth" || key == "large-neighbor-search-depth") p.graph.large_neighbor_search_depth = as_int();
-  else if (key == "long-branch") p.graph.long_branch = as_int();
-  else if (key == "min-component" || key == "min-component-size") p.graph.min_component_size = as_int();
-  else if (key == "mst-weights") {
-    if (value == "reciprocal") p.graph.mst_weights = fl::MstWeights::reciprocal_distance;
-    else if (value == "euclidean") p.graph.mst_weights = fl::MstWeights::euclidean_distance;
-    else throw std::invalid_argument("mst-weights must be reciprocal or euclidean");
-  } else if (key == "max-new-edge-factor") p.graph.max_new_edge_factor = as_double();
-  else if (key == "noise-threshold") p.segmentation.noise_threshold = as_double();
-  else if (key == "high-noise-threshold") p.segmentation.high_noise_threshold = as_double();
-  else if (key == "polish") p.graph.polish = as_int() != 0;
-  else if (key == "peel") p.segmentation.peel_crease_boundaries = as_int() != 0;
-  else if (key == "gap-closing-factor") p.graph.gap_closing_factor = as_double();
-  else if (key == "min-crease-angle") p.graph.min_crease_angle_degrees = as_double();
-  else if (key == "threads") p.threads = as_int();
-  else throw std::invalid_argument("unknown parameter '" + key + "'");
+// The keys are those of the library's parameter table (parameter_table.h): the program's
+// flags without "--", or the field names; '-' and '_' are the same.
+void set_parameter(fl::Parameters& p, const std::string& key, const std::string& value) {
+  const fl::ParameterDescriptor* d = fl::find_parameter(key);
+  if (d == nullptr) throw std::invalid_argument("unknown parameter '" + key + "'");
+  d->set(p, fl::parse_parameter_value(*d, value, key));
 }
 
 Options parse(int argc, char** argv) {
@@ -163,6 +133,9 @@ Options parse(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
+      for (const fl::ParameterDescriptor& d : fl::parameter_table())
+        std::cout << "  --" << d.flag << " " << (d.value_name ? d.value_name : d.kind == fl::ParameterKind::boolean ? "0|1" : "NAME")
+                  << "  (" << fl::format_parameter_range(d) << ")\n";
       std::exit(0);
     } else if (a == "--list") {
       for (const auto& n : bench::all_case_names()) std::cout << n << "\n";
@@ -197,6 +170,10 @@ Options parse(int argc, char** argv) {
         set_parameter(o.params, kv.substr(0, eq), kv.substr(eq + 1));
         o.param_changes.push_back(kv);
       }
+    } else if (const fl::ParameterDescriptor* d = fl::find_parameter(a.substr(std::min<std::size_t>(a.size(), 5)));
+               a.rfind("--no-", 0) == 0 && d != nullptr && d->kind == fl::ParameterKind::boolean) {
+      d->set(o.params, 0);
+      o.param_changes.push_back(a.substr(5) + "=0");
     } else if (a.rfind("--", 0) == 0) {
       // One of our parameters, "--key value" or "--key=value".
       const auto eq = a.find('=');
@@ -212,26 +189,11 @@ Options parse(int argc, char** argv) {
 }
 
 std::string describe(const fl::Parameters& p) {
-  std::ostringstream s;
-  s << "k=" << p.segmentation.k << ", alpha=" << p.segmentation.alpha_degrees
-    << ", beta=" << p.segmentation.beta_degrees << ", normals="
-    << (p.segmentation.normals == fl::NormalEstimation::automatic      ? "auto"
-        : p.segmentation.normals == fl::NormalEstimation::one_ring_pca ? "one_ring"
-        : p.segmentation.normals == fl::NormalEstimation::knn_pca      ? "knn"
-                                                                       : "input")
-    << ", noise_threshold=" << p.segmentation.noise_threshold
-    << ", high_noise_threshold=" << p.segmentation.high_noise_threshold
-    << ", seed=" << p.segmentation.seed << ", large_segment_size=" << p.graph.large_segment_size
-    << ", large_neighbor_depth=" << p.graph.large_neighbor_search_depth
-    << ", long_branch=" << p.graph.long_branch
-    << ", min_component=" << p.graph.min_component_size << ", mst_weights="
-    << (p.graph.mst_weights == fl::MstWeights::reciprocal_distance ? "reciprocal" : "euclidean")
-    << ", max_new_edge_factor=" << p.graph.max_new_edge_factor
-    << ", peel=" << (p.segmentation.peel_crease_boundaries ? "on" : "off")
-    << ", polish=" << (p.graph.polish ? "on" : "off")
-    << ", gap_closing_factor=" << p.graph.gap_closing_factor
-    << ", min_crease_angle=" << p.graph.min_crease_angle_degrees << ", threads=" << p.threads;
-  return s.str();
+  std::string text;
+  for (const fl::ParameterDescriptor& d : fl::parameter_table())
+    text += (text.empty() ? "" : ", ") + std::string(d.flag) + "=" +
+            fl::format_parameter_value(d, d.get(p));
+  return text;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -15,14 +15,18 @@ add_library(featurelines
   src/close_gaps.cpp
   src/clean_up.cpp
   src/refine_vertices.cpp
+  src/parameters.cpp
   src/pipeline.cpp
   src/report.cpp
   src/polylines.cpp
   src/io.cpp
 )
 add_library(featurelines::featurelines ALIAS featurelines)
+# featurelines/version.h, from the project's VERSION (the one place the version is written).
+configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h" @ONLY)
 target_include_directories(featurelines PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(featurelines
   PUBLIC OpenMeshCore
@@ -43,5 +47,7 @@ install(TARGETS featurelines EXPORT featurelinesTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/featurelines DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         PATTERN tools EXCLUDE)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featurelines)
 install(EXPORT featurelinesTargets NAMESPACE featurelines::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/featurelines)

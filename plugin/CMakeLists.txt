@@ -5,6 +5,22 @@
 # unpacked by scripts/meshlab_headers.sh (default folder build/_deps/meshlab-src). Point
 # FEATURELINES_MESHLAB_SOURCE_DIR at the unpacked meshlab-<commit> folder to use another.
 
+# --- What the filters show, without MeshLab ----------------------------------------------
+# Names, descriptions and parameter lists of the filters, made from the library's parameter
+# table, and the tool that writes the shipped scripts (samples/*.mlx). Built and tested even
+# where MeshLab is missing, so that the scripts never drift from the table.
+add_library(featurelines_filter_definition STATIC filter_definition.h filter_definition.cpp)
+target_link_libraries(featurelines_filter_definition PUBLIC featurelines)
+target_compile_options(featurelines_filter_definition PRIVATE -Wall -Wextra)
+add_executable(featurelines_mlx tests/make_mlx.cpp)
+target_link_libraries(featurelines_mlx PRIVATE featurelines_filter_definition)
+if(FEATURELINES_BUILD_TESTS)
+  add_test(NAME meshlab_plugin.script_basic_matches_parameter_table
+    COMMAND featurelines_mlx basic --check "${PROJECT_SOURCE_DIR}/samples/feature_lines.mlx")
+  add_test(NAME meshlab_plugin.script_all_matches_parameter_table
+    COMMAND featurelines_mlx all --check "${PROJECT_SOURCE_DIR}/samples/feature_lines_all_parameters.mlx")
+endif()
+
 macro(featurelines_skip_plugin why)
   message(STATUS "featurelines: MeshLab plugin skipped: ${why}")
   return()
@@ -72,6 +88,7 @@ target_include_directories(filter_featurelines SYSTEM PRIVATE
 # MeshLab 2020.09 was built with float as its scalar and with assertions on.
 target_compile_definitions(filter_featurelines PRIVATE MESHLAB_SCALAR=float)
 target_link_libraries(filter_featurelines PRIVATE
+  featurelines_filter_definition
   featurelines
   Eigen3::Eigen
   Qt5::Core Qt5::Gui Qt5::Widgets Qt5::OpenGL Qt5::Xml

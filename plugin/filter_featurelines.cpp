@@ -1,14 +1,16 @@
 // MeshLab 2020.09 filter plugin around featurelines::extract_feature_lines. See the header.
 //
-// What this file does, and nothing more: declare the parameters (the library's, with its
-// defaults), copy them into featurelines::Parameters, convert the layer's vertices, map the
+// What this file does, and nothing more: declare the parameters (from the library's
+// parameter table, through filter_definition.h), copy them into featurelines::Parameters, convert the layer's vertices, map the
 // progress callback, turn exceptions into a failed filter, and publish the result as a new
 // edge layer plus per-point colours. The algorithm is entirely in the library.
 
 #include "filter_featurelines.h"
 
+#include "filter_definition.h"
+
 #include <featurelines/errors.h>
-#include <featurelines/parameters.h>
+#include <featurelines/parameter_table.h>
 #include <featurelines/pipeline.h>
 
 #include <vcg/complex/algorithms/update/bounding.h>
@@ -18,62 +20,20 @@
 #include <cstdint>
 #include <exception>
 #include <new>
-#include <sstream>
+#include <cstdio>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace {
 
-const char* const kFilterName = "Extract Feature Lines from Point Cloud";
-const char* const kLayerName = "Feature lines";
+namespace fl = featurelines;
+using fl::meshlab::FilterVariant;
 
-// Parameter names: the <Param name="..."> of a .mlx script (samples/feature_lines.mlx).
-const char* const kK = "K";
-const char* const kAlpha = "AlphaDegrees";
-const char* const kBeta = "BetaDegrees";
-const char* const kNormals = "NormalEstimation";
-const char* const kNoiseThreshold = "NoiseThreshold";
-const char* const kHighNoiseThreshold = "HighNoiseThreshold";
-const char* const kSeed = "Seed";
-const char* const kLargeSegmentSize = "LargeSegmentSize";
-const char* const kSearchDepth = "LargeNeighborSearchDepth";
-const char* const kLongBranch = "LongBranch";
-const char* const kMinComponentSize = "MinComponentSize";
-const char* const kMstWeights = "MstWeights";
-const char* const kMaxNewEdgeFactor = "MaxNewEdgeFactor";
-const char* const kPolish = "Polish";
-const char* const kPeel = "PeelCreaseBoundaries";
-const char* const kGapClosingFactor = "GapClosingFactor";
-const char* const kMinCreaseAngle = "MinCreaseAngleDegrees";
-const char* const kThreads = "Threads";
-const char* const kColorBySegment = "ColorBySegment";
-
-// The entries of the NormalEstimation enum, in the order of featurelines::NormalEstimation.
-QStringList normalEstimationNames() {
-  return {"1-ring PCA (paper)", "k nearest neighbours PCA", "Layer's own normals",
-          "Automatic (1-ring if clean, k nearest if noisy)"};
-}
-
-featurelines::NormalEstimation normalEstimationFromIndex(int index) {
-  switch (index) {
-    case 0: return featurelines::NormalEstimation::one_ring_pca;
-    case 1: return featurelines::NormalEstimation::knn_pca;
-    case 2: return featurelines::NormalEstimation::input;
-    case 3: return featurelines::NormalEstimation::automatic;
-    default:
-      throw featurelines::InvalidInput("unknown normal estimation " + std::to_string(index));
-  }
-}
-
-int normalEstimationIndex(featurelines::NormalEstimation normals) {
-  switch (normals) {
-    case featurelines::NormalEstimation::one_ring_pca: return 0;
-    case featurelines::NormalEstimation::knn_pca: return 1;
-    case featurelines::NormalEstimation::input: return 2;
-    case featurelines::NormalEstimation::automatic: return 3;
-  }
-  return 0;
+FilterVariant variantOf(int id) {
+  return id == FilterFeatureLinesPlugin::FP_EXTRACT_FEATURE_LINES ? FilterVariant::basic
+                                                                   : FilterVariant::all_parameters;
 }
 
 // Colour of the points of small segments (the feature candidates). Large segments get
@@ -83,25 +43,6 @@ const vcg::Color4b kSmallSegmentColor(220, 0, 0, 255);
 // own by default, which vanishes on the points; with the layer's colour set to "Vert" (the
 // wireframe tab of the layer dialog) the lines stand out from the points.
 const vcg::Color4b kLineColor(255, 215, 0, 255);
-
-// The entries of the MstWeights enum, in the order of featurelines::MstWeights.
-QStringList mstWeightNames() { return {"1 / distance (paper)", "distance"}; }
-
-featurelines::MstWeights mstWeightsFromIndex(int index) {
-  switch (index) {
-    case 0: return featurelines::MstWeights::reciprocal_distance;
-    case 1: return featurelines::MstWeights::euclidean_distance;
-    default: throw featurelines::InvalidInput("unknown MST weights " + std::to_string(index));
-  }
-}
-
-int mstWeightsIndex(featurelines::MstWeights weights) {
-  switch (weights) {
-    case featurelines::MstWeights::reciprocal_distance: return 0;
-    case featurelines::MstWeights::euclidean_distance: return 1;
-  }
-  return 0;
-}
 
 // A deterministic pastel-to-saturated colour per segment id: a hash of the id (so
 // neighbouring ids, which are often neighbouring segments, get unrelated colours) mapped
@@ -134,51 +75,70 @@ vcg::Color4b largeSegmentColor(featurelines::Index segment) {
   return vcg::Color4b(byte(r), byte(g), byte(b), 255);
 }
 
-std::vector<std::string> lines(const std::string& text) {
+// Tables 1 and 2 for MeshLab's log, one value per line: the log is HTML in a proportional
+// font that collapses runs of spaces, so the aligned columns of format_table1/2 would not
+// line up there.
+std::vector<std::string> reportLines(const fl::Report& r) {
   std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "Table 1, graph sizes (%zu points, %zu segments, %zu small; large >= %zu "
+                "points; normals: %s):",
+                r.point_count, r.segment_count, r.small_segment_count, r.large_segment_size,
+                r.normals);
+  out.push_back(line);
+  const std::pair<const char*, fl::GraphSize> graphs[] = {
+      {"G_all", r.g_all},
+      {"G_large_neighbors", r.g_large_neighbors},
+      {"G_pruned_mst", r.g_pruned_mst},
+      {"G_pruned_branches", r.g_pruned_branches},
+      {"G_grown^1 (wrong endings removed)", r.g_grown_wrong_endings},
+      {"G_grown^2 (grown and connected)", r.g_grown},
+      {"G_clean", r.g_clean},
+      {"G_final (ours: polished)", r.g_polished}};
+  for (const auto& [name, size] : graphs) {
+    std::snprintf(line, sizeof line, "  %s: %zu vertices, %zu edges", name, size.vertices,
+                  size.edges);
+    out.push_back(line);
+  }
+  const std::pair<const char*, double> steps[] = {
+      {"first-order segmentation", r.seconds_segmentation},
+      {"G_all and G_large_neighbors", r.seconds_g_all},
+      {"G_pruned_mst", r.seconds_pruned_mst},
+      {"G_pruned_branches", r.seconds_pruned_branches},
+      {"removal of wrong endings", r.seconds_wrong_endings},
+      {"grow and connect", r.seconds_grow_connect},
+      {"G_clean", r.seconds_clean},
+      {"polishing (ours)", r.seconds_polish}};
+  double total = 0;
+  for (const auto& step : steps) total += step.second;
+  std::snprintf(line, sizeof line, "Table 2, time per step (%.3f s in all):", total);
+  out.push_back(line);
+  for (const auto& [name, seconds] : steps) {
+    std::snprintf(line, sizeof line, "  %s: %.3f s", name, seconds);
+    out.push_back(line);
+  }
   return out;
 }
 
 }  // namespace
 
 FilterFeatureLinesPlugin::FilterFeatureLinesPlugin() {
-  typeList << FP_EXTRACT_FEATURE_LINES;
+  typeList << FP_EXTRACT_FEATURE_LINES << FP_EXTRACT_FEATURE_LINES_ALL_PARAMETERS;
   for (FilterIDType id : types()) actionList << new QAction(filterName(id), this);
 }
 
 QString FilterFeatureLinesPlugin::pluginName() const { return "FilterFeatureLines"; }
 
 QString FilterFeatureLinesPlugin::filterName(FilterIDType filter) const {
-  switch (filter) {
-    case FP_EXTRACT_FEATURE_LINES: return kFilterName;
-  }
-  assert(0);
-  return {};
+  return fl::meshlab::filter_name(variantOf(filter));
 }
 
 QString FilterFeatureLinesPlugin::filterInfo(FilterIDType filter) const {
-  switch (filter) {
-    case FP_EXTRACT_FEATURE_LINES:
-      return "Extracts closed sharp feature lines from a point cloud (the current layer's "
-             "vertices; faces, if any, are ignored). The points are split into segments by "
-             "region growing on their normals; the small segments lie along the sharp edges. "
-             "A graph of the segments is reduced to a pruned minimum spanning tree, short "
-             "branches and wrong endings are removed, and the gaps are closed by growing and "
-             "connecting end points. A final step that is not in the paper (<i>Polish "
-             "lines</i>, on by default) moves the line vertices onto the crease, merges "
-             "doubled lines and closes the remaining gaps by direction.<br>"
-             "The result is a new layer <i>Feature lines</i> of vertices and edges. Optionally "
-             "the input points are coloured by segment, the small segments (the feature "
-             "candidates) in red. The log shows the sizes of the graphs (Table 1 of the "
-             "paper) and the time of each step (Table 2).<br><br>"
-             "See: <br><i>K. Demarsin et al.</i><br>"
-             "<b>\"Detection of feature lines in a point cloud by combination of first order "
-             "segmentation and graph theory\"</b><br>Report TW 440, October 2005.";
-  }
-  assert(0);
-  return {};
+  return QString(fl::meshlab::filter_info(variantOf(filter))) +
+         "<br>See: <i>K. Demarsin et al.</i>, <b>\"Detection of feature lines in a point cloud "
+         "by combination of first order segmentation and graph theory\"</b>, Report TW 440, "
+         "October 2005.";
 }
 
 MeshFilterInterface::FilterClass FilterFeatureLinesPlugin::getClass(QAction*) {
@@ -211,181 +171,80 @@ void FilterFeatureLinesPlugin::initParameterSet(QAction* action, MeshModel&,
 }
 
 void FilterFeatureLinesPlugin::addParameters(QAction* action, RichParameterList& parameters) {
-  switch (ID(action)) {
-    case FP_EXTRACT_FEATURE_LINES: {
-      // Every default is the library's. None of them is an absolute distance: the pipeline
-      // works with neighbour counts, angles, segment counts and lengths relative to the
-      // lines' median edge, so the defaults hold at any scale.
-      const featurelines::Parameters d;
-      parameters.addParam(RichInt(
-          kK, d.segmentation.k, "Neighbours (k)",
-          "Number of nearest neighbours from which each point's 1-ring (its ring of "
-          "Delaunay neighbours) is built; at least 4. Raising it makes the 1-rings more "
-          "robust to uneven sampling but is slower."));
-      parameters.addParam(RichFloat(
-          kAlpha, float(d.segmentation.alpha_degrees), "Max angle to neighbour (deg)",
-          "Alpha: a point joins a segment only if its normal differs from its neighbour's "
-          "in the segment by less than this angle. Raising it gives bigger segments that "
-          "may swallow gentle creases; lowering it splits curved surfaces into more "
-          "segments."));
-      parameters.addParam(RichFloat(
-          kBeta, float(d.segmentation.beta_degrees), "Max angle to seed (deg)",
-          "Beta: a point joins a segment only if its normal differs from the segment's "
-          "seed normal by less than this angle, so a segment cannot grow over a sharp edge. "
-          "Raising it lets segments grow over shallower edges, which then are not found."));
-      parameters.addParam(RichEnum(
-          kNormals, normalEstimationIndex(d.segmentation.normals), normalEstimationNames(),
-          "Normal estimation",
-          "How each point's normal is estimated. 1-ring PCA (the paper) is sharpest at the "
-          "edges but sensitive to noise; k nearest neighbours PCA is smoother and more "
-          "robust to noise; the layer's own normals uses the normals the layer already has; "
-          "automatic measures the noise and picks 1-ring PCA or k nearest neighbours PCA."));
-      parameters.addParam(RichFloat(
-          kNoiseThreshold, float(d.segmentation.noise_threshold), "Noise threshold",
-          "For automatic normals: the noise level (plane-fit residual per neighbour "
-          "distance) above which k nearest neighbours PCA is used. Raising it keeps the "
-          "sharper 1-ring normals on noisier clouds."));
-      parameters.addParam(RichFloat(
-          kHighNoiseThreshold, float(d.segmentation.high_noise_threshold),
-          "High noise threshold",
-          "For automatic normals: above this noise level the normals are fitted to twice as "
-          "many neighbours. Raising it keeps the sharper, smaller neighbourhoods on very "
-          "noisy clouds."));
-      parameters.addParam(RichInt(
-          kSeed, int(d.segmentation.seed), "Random seed",
-          "Seed of the random choice of region-growing seeds. The same seed gives the same "
-          "result; another seed gives a slightly different segmentation."));
-      parameters.addParam(RichInt(
-          kLargeSegmentSize, d.graph.large_segment_size, "Large segment size (0 = auto)",
-          "Segments with fewer points than this are small, i.e. feature candidates. 0 uses "
-          "the paper's heuristic, the mean segment size. Raising it turns more segments into "
-          "candidates: more and thicker lines."));
-      parameters.addParam(RichInt(
-          kSearchDepth, d.graph.large_neighbor_search_depth, "Large neighbour search depth",
-          "How many steps through neighbouring small segments the search for a small "
-          "segment's large neighbours may take. Raising it finds large neighbours across "
-          "wider bands of small segments, so more gaps can be closed, at some risk of wrong "
-          "connections."));
-      parameters.addParam(RichInt(
-          kLongBranch, d.graph.long_branch, "Long branch (edges)",
-          "LONG_BRANCH of the paper: branches shorter than this many edges count as short "
-          "and are pruned at junctions or removed as wrong endings. Raising it prunes more "
-          "side branches and can remove short real lines."));
-      parameters.addParam(RichInt(
-          kMinComponentSize, d.graph.min_component_size, "Min line component (vertices)",
-          "Connected pieces of lines with fewer vertices than this are removed as noise in "
-          "the final clean-up. Raising it removes longer isolated pieces."));
-      parameters.addParam(RichEnum(
-          kMstWeights, mstWeightsIndex(d.graph.mst_weights), mstWeightNames(),
-          "MST weights",
-          "Weight of a graph edge between two small segments in the minimum spanning tree. "
-          "1 / distance (the paper) keeps the gaps in the lines small so they can be closed; "
-          "distance is the paper's counter-example, for comparison."));
-      parameters.addParam(RichFloat(
-          kMaxNewEdgeFactor, float(d.graph.max_new_edge_factor),
-          "Max new edge (x median, 0 = off)",
-          "When growing and connecting line ends, refuse a new edge longer than this many "
-          "times the median edge length of the lines (relative, so it works at any scale). "
-          "0 is the paper's rule, no limit. Lowering it stops long wrong shortcuts across "
-          "the surface but may leave gaps open; raising it closes wider gaps."));
-      parameters.addParam(RichBool(
-          kPeel, d.segmentation.peel_crease_boundaries, "Find shallow creases (not in the paper)",
-          "An extra step, not in the paper: where two smooth patches meet at a shallow crease "
-          "with no feature points between them, their boundary points become feature "
-          "candidates. Off gives the paper's segmentation, which misses such creases."));
-      parameters.addParam(RichBool(
-          kPolish, d.graph.polish, "Polish lines (not in the paper)",
-          "An extra final step, not in the paper: moves the line vertices onto the crease, "
-          "merges the doubled lines this makes, removes thin loops and closes the remaining "
-          "gaps by direction. Off gives the paper's result as is: lines that zigzag along "
-          "the band of feature points, with more gaps."));
-      parameters.addParam(RichFloat(
-          kGapClosingFactor, float(d.graph.gap_closing_factor),
-          "Gap closing (x median, 0 = off)",
-          "In the polishing step, line ends closer than this many times the median edge "
-          "length of the lines (relative, so it works at any scale) are joined when the "
-          "lines point at each other. Raising it closes wider gaps, at some risk of wrong "
-          "joins; 0 closes no gaps. Used only when polishing is on."));
-      parameters.addParam(RichFloat(
-          kMinCreaseAngle, float(d.graph.min_crease_angle_degrees), "Min crease angle (deg)",
-          "In the polishing step, line vertices where the surfaces on the two sides meet at "
-          "less than this angle (between their normals) are dropped as lying on no sharp "
-          "edge. Raising it keeps only sharper edges and removes lines on gentle creases; "
-          "0 keeps all. Used only when polishing is on."));
-      parameters.addParam(RichInt(
-          kThreads, d.threads, "Threads (0 = all cores)",
-          "Worker threads for the per-point steps; 0 uses all cores. The result does not "
-          "depend on it, only the time does."));
-      parameters.addParam(RichBool(
-          kColorBySegment, true, "Colour points by segment",
-          "Colours the input layer's points by segment (each segment its own colour, the "
-          "small segments, i.e. the feature candidates, in red) and stores the segment id "
-          "as vertex quality. Off leaves the input layer unchanged."));
-      break;
+  const fl::Parameters defaults;
+  for (const fl::ParameterDescriptor* d : fl::meshlab::filter_parameters(variantOf(ID(action)))) {
+    const double value = d->get(defaults);
+    switch (d->kind) {
+      case fl::ParameterKind::integer:
+        parameters.addParam(RichInt(d->meshlab_name, int(value), d->label, d->tooltip));
+        break;
+      case fl::ParameterKind::real:
+        parameters.addParam(RichFloat(d->meshlab_name, float(value), d->label, d->tooltip));
+        break;
+      case fl::ParameterKind::boolean:
+        parameters.addParam(RichBool(d->meshlab_name, value != 0, d->label, d->tooltip));
+        break;
+      case fl::ParameterKind::choice: {
+        QStringList labels;
+        for (const fl::ParameterChoice& c : d->choices) labels << c.label;
+        parameters.addParam(RichEnum(d->meshlab_name, int(value), labels, d->label, d->tooltip));
+        break;
+      }
     }
-    default: assert(0);
   }
+  using Colour = fl::meshlab::ColorBySegmentParameter;
+  parameters.addParam(RichBool(Colour::name, Colour::default_value, Colour::label, Colour::tooltip));
 }
 
 bool FilterFeatureLinesPlugin::applyFilter(QAction* action, MeshDocument& md,
                                            const RichParameterList& parameters,
                                            vcg::CallBackPos* cb) {
-  switch (ID(action)) {
-    case FP_EXTRACT_FEATURE_LINES: {
-      // Nothing may escape into MeshLab: every failure becomes a failed filter.
-      try {
-        return extractFeatureLines(md, parameters, cb);
-      } catch (const featurelines::InvalidInput& e) {
-        return fail(QString("invalid input: %1").arg(e.what()));
-      } catch (const featurelines::Cancelled&) {
-        return fail("cancelled");
-      } catch (const std::bad_alloc&) {
-        return fail("out of memory");
-      } catch (const std::exception& e) {
-        return fail(QString("internal error: %1").arg(e.what()));
-      } catch (...) {
-        return fail("internal error: unknown exception");
-      }
-    }
-    default: assert(0); return false;
+  // Nothing may escape into MeshLab: every failure becomes a failed filter.
+  try {
+    return extractFeatureLines(action, md, parameters, cb);
+  } catch (const featurelines::InvalidInput& e) {
+    return fail(action, QString("invalid input: %1").arg(e.what()));
+  } catch (const featurelines::Cancelled&) {
+    return fail(action, "cancelled");
+  } catch (const std::bad_alloc&) {
+    return fail(action, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(action, QString("internal error: %1").arg(e.what()));
+  } catch (...) {
+    return fail(action, "internal error: unknown exception");
   }
 }
 
-bool FilterFeatureLinesPlugin::fail(const QString& reason) {
-  errorMessage = QString("%1 failed: %2").arg(kFilterName, reason);
+bool FilterFeatureLinesPlugin::fail(QAction* action, const QString& reason) {
+  errorMessage = QString("%1 failed: %2").arg(filterName(ID(action)), reason);
   Log(GLLogStream::WARNING, "%s", qUtf8Printable(errorMessage));
   return false;
 }
 
-bool FilterFeatureLinesPlugin::extractFeatureLines(MeshDocument& md,
+bool FilterFeatureLinesPlugin::extractFeatureLines(QAction* action, MeshDocument& md,
                                                    const RichParameterList& par,
                                                    vcg::CallBackPos* cb) {
+  const QString filter = filterName(ID(action));
+  const char* const kLayerName = fl::meshlab::line_layer_name();
   MeshModel* input = md.mm();
-  if (input == nullptr) return fail("there is no current layer");
+  if (input == nullptr) return fail(action, "there is no current layer");
 
-  // Parameters, one to one.
+  // The dialog's values, each checked against the table's range under the label the user
+  // sees; the parameters the filter does not show keep the library's defaults.
   featurelines::Parameters p;
-  p.segmentation.k = par.getInt(kK);
-  p.segmentation.alpha_degrees = par.getFloat(kAlpha);
-  p.segmentation.beta_degrees = par.getFloat(kBeta);
-  p.segmentation.normals = normalEstimationFromIndex(par.getEnum(kNormals));
-  p.segmentation.noise_threshold = par.getFloat(kNoiseThreshold);
-  p.segmentation.high_noise_threshold = par.getFloat(kHighNoiseThreshold);
-  const int seed = par.getInt(kSeed);
-  if (seed < 0) return fail("the random seed must not be negative");
-  p.segmentation.seed = std::uint64_t(seed);
-  p.graph.large_segment_size = par.getInt(kLargeSegmentSize);
-  p.graph.large_neighbor_search_depth = par.getInt(kSearchDepth);
-  p.graph.long_branch = par.getInt(kLongBranch);
-  p.graph.min_component_size = par.getInt(kMinComponentSize);
-  p.graph.mst_weights = mstWeightsFromIndex(par.getEnum(kMstWeights));
-  p.graph.max_new_edge_factor = par.getFloat(kMaxNewEdgeFactor);
-  p.graph.polish = par.getBool(kPolish);
-  p.segmentation.peel_crease_boundaries = par.getBool(kPeel);
-  p.graph.gap_closing_factor = par.getFloat(kGapClosingFactor);
-  p.graph.min_crease_angle_degrees = par.getFloat(kMinCreaseAngle);
-  p.threads = par.getInt(kThreads);
-  const bool colorBySegment = par.getBool(kColorBySegment);
+  for (const fl::ParameterDescriptor* d : fl::meshlab::filter_parameters(variantOf(ID(action)))) {
+    const QString name = d->meshlab_name;
+    double value = 0;
+    switch (d->kind) {
+      case fl::ParameterKind::integer: value = par.getInt(name); break;
+      case fl::ParameterKind::real: value = par.getFloat(name); break;
+      case fl::ParameterKind::boolean: value = par.getBool(name) ? 1 : 0; break;
+      case fl::ParameterKind::choice: value = par.getEnum(name); break;
+    }
+    fl::check_parameter_value(*d, value, "'" + std::string(d->label) + "'");
+    d->set(p, value);
+  }
+  const bool colorBySegment = par.getBool(fl::meshlab::ColorBySegmentParameter::name);
 
   // The layer's live vertices, in order; `source` remembers where each point came from.
   CMeshO& cm = input->cm;
@@ -402,15 +261,15 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(MeshDocument& md,
       // CMeshO always has a normal slot; a layer read without normals holds zeros there.
       const featurelines::Vec3 n(float(vi->N()[0]), float(vi->N()[1]), float(vi->N()[2]));
       if (!(n.sqrnorm() > 0.0f))
-        return fail("'Layer's own normals' was chosen but the layer has no per-vertex "
+        return fail(action, "'Layer's own normals' was chosen but the layer has no per-vertex "
                     "normals (some are zero)");
       normals.push_back(n);
     }
     source.push_back(&*vi);
   }
   if (points.empty())
-    return fail(QString("the layer '%1' has no vertices").arg(input->label()));
-  Log("%s: %zu points from layer '%s'", kFilterName, points.size(),
+    return fail(action, QString("the layer '%1' has no vertices").arg(input->label()));
+  Log("%s: %zu points from layer '%s'", qUtf8Printable(filter), points.size(),
       qUtf8Printable(input->label()));
 
   // MeshLab's GUI callback pumps the Qt event loop, so it is called from this thread only.
@@ -426,17 +285,17 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(MeshDocument& md,
 
   // Check what is about to be published before anything is changed.
   if (result.segment_of_point.size() != points.size())
-    return fail("internal error: the result has no segment for some points");
+    return fail(action, "internal error: the result has no segment for some points");
   const featurelines::LineMesh& lines = result.lines;
   for (auto eh : lines.edges()) {
     const auto h = lines.halfedge_handle(eh, 0);
     const int a = lines.from_vertex_handle(h).idx(), b = lines.to_vertex_handle(h).idx();
     if (a < 0 || b < 0 || size_t(a) >= lines.n_vertices() || size_t(b) >= lines.n_vertices())
-      return fail("internal error: a line edge has an invalid vertex");
+      return fail(action, "internal error: a line edge has an invalid vertex");
   }
   for (featurelines::Index s : result.segment_of_point)
     if (s >= result.segment_is_large.size())
-      return fail("internal error: a point's segment id is out of range");
+      return fail(action, "internal error: a point's segment id is out of range");
 
   // Success: from here on nothing throws except allocation, and the new layer is the last
   // thing made, so a failure cannot leave a half-built layer behind.
@@ -473,13 +332,10 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(MeshDocument& md,
   const featurelines::Report& r = result.report;
   Log("%s: %zu segments, %zu small (threshold %zu points); %zu line vertices, %zu line "
       "edges in layer '%s'",
-      kFilterName, r.segment_count, r.small_segment_count, r.large_segment_size,
+      qUtf8Printable(filter), r.segment_count, r.small_segment_count, r.large_segment_size,
       size_t(lines.n_vertices()), size_t(lines.n_edges()), kLayerName);
-  if (lines.n_edges() == 0) Log("%s: no feature lines were found", kFilterName);
-  for (const std::string& line : ::lines(featurelines::format_table1(r)))
-    Log("%s", line.c_str());
-  for (const std::string& line : ::lines(featurelines::format_table2(r)))
-    Log("%s", line.c_str());
+  if (lines.n_edges() == 0) Log("%s: no feature lines were found", qUtf8Printable(filter));
+  for (const std::string& line : reportLines(r)) Log("%s", line.c_str());
   if (cb != nullptr) cb(100, "Feature lines done");
   return true;
 }

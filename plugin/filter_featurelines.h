@@ -1,8 +1,12 @@
-// MeshLab 2020.09 filter plugin: "Extract Feature Lines from Point Cloud".
+// MeshLab 2020.09 filter plugin: "Extract Feature Lines from Point Cloud", and the same with
+// all parameters.
 //
 // A thin wrapper of featurelines::extract_feature_lines (Demarsin et al. 2005, Algorithm 1):
 // the current layer's vertices go in, a new edge layer "Feature lines" comes out, and the
 // input points are optionally coloured by segment. No part of the algorithm lives here.
+// MeshLab 2020.09's dialog has no collapsible group, and 19 parameters push its Apply
+// button off a 1366x768 screen: the first filter shows the few a user tunes (the table's
+// basic group), the second every parameter.
 #pragma once
 
 #include <common/interfaces.h>
@@ -13,7 +17,7 @@ class FilterFeatureLinesPlugin : public QObject, public MeshFilterInterface {
   Q_INTERFACES(MeshFilterInterface)
 
  public:
-  enum { FP_EXTRACT_FEATURE_LINES };
+  enum { FP_EXTRACT_FEATURE_LINES, FP_EXTRACT_FEATURE_LINES_ALL_PARAMETERS };
 
   FilterFeatureLinesPlugin();
 
@@ -36,8 +40,8 @@ class FilterFeatureLinesPlugin : public QObject, public MeshFilterInterface {
 
  private:
   void addParameters(QAction* action, RichParameterList& parameters);
-  bool extractFeatureLines(MeshDocument& md, const RichParameterList& parameters,
-                           vcg::CallBackPos* cb);
+  bool extractFeatureLines(QAction* action, MeshDocument& md,
+                           const RichParameterList& parameters, vcg::CallBackPos* cb);
   // Sets errorMessage and logs it (meshlabserver prints only "Problem with filter").
-  bool fail(const QString& reason);
+  bool fail(QAction* action, const QString& reason);
 };

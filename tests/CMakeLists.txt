@@ -16,6 +16,7 @@ set(FEATURELINES_TESTS
   test_polish
   test_peel
   test_pipeline
+  test_parameters
   test_io
   test_tools
   test_end_to_end

@@ -3,6 +3,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/io.h"
 #include "featurelines/pipeline.h"
+#include "featurelines/version.h"
 #include "featurelines/tools/sampling.h"
 #include "featurelines/tools/shapes.h"
 
@@ -75,6 +76,19 @@ struct Run {
   int exit_code = -1;
   std::string out, err;
 };
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// The last line of the program's stderr: its error message comes after the progress lines.
+std::string last_line(const std::string& text) {
+  const auto lines = lines_of(text);
+  return lines.empty() ? std::string() : lines.back();
+}
 
 /// Runs the program under a time limit; a crash or a hang shows as an exit code other
 /// than 0, 1 and 2 (timeout's 124, or 128 + the signal).
@@ -175,13 +189,13 @@ TEST_CASE("bad input: the program prints the message and exits non-zero") {
   SECTION("missing file") {
     const Run r = run_program(dir, "'" + dir.file("nothing.ply") + "' " + out);
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: ") && Catch::Contains("nothing.ply"));
+    CHECK_THAT(last_line(r.err), Catch::StartsWith("featurelines: error: ") && Catch::Contains("nothing.ply"));
   }
   SECTION("malformed file") {
     std::ofstream(dir.file("bad.xyz")) << "0 0 0\n1 1\n";
     const Run r = run_program(dir, "'" + dir.file("bad.xyz") + "' " + out);
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: ") && Catch::Contains("line 2"));
+    CHECK_THAT(last_line(r.err), Catch::StartsWith("featurelines: error: ") && Catch::Contains("line 2"));
   }
   SECTION("unknown file type") {
     std::ofstream(dir.file("cloud.stl")) << "solid\n";
@@ -193,13 +207,13 @@ TEST_CASE("bad input: the program prints the message and exits non-zero") {
     std::ofstream(dir.file("empty.xyz")) << "# no points\n";
     const Run r = run_program(dir, "'" + dir.file("empty.xyz") + "' " + out);
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: "));
+    CHECK_THAT(last_line(r.err), Catch::StartsWith("featurelines: error: "));
   }
   SECTION("fewer points than k") {
     write_xyz(dir.file("few.xyz"), plane_points(8));
     const Run r = run_program(dir, "'" + dir.file("few.xyz") + "' " + out + " --k 10");
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: "));
+    CHECK_THAT(last_line(r.err), Catch::StartsWith("featurelines: error: "));
   }
   SECTION("NaN coordinates") {
     std::ofstream xyz(dir.file("nan.xyz"));
@@ -208,19 +222,20 @@ TEST_CASE("bad input: the program prints the message and exits non-zero") {
     xyz.close();
     const Run r = run_program(dir, "'" + dir.file("nan.xyz") + "' " + out);
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: "));
+    CHECK_THAT(last_line(r.err), Catch::StartsWith("featurelines: error: "));
   }
   SECTION("normals asked for, none in the file") {
     write_xyz(dir.file("plain.xyz"), plane_points(200));
     const Run r = run_program(dir, "'" + dir.file("plain.xyz") + "' " + out + " --normals input");
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: "));
+    CHECK_THAT(last_line(r.err), Catch::StartsWith("featurelines: error: "));
   }
   SECTION("a plane is not an error: an OBJ without lines") {
     write_xyz(dir.file("plane.xyz"), plane_points(3000));
     const Run r = run_program(dir, "'" + dir.file("plane.xyz") + "' " + out);
     CHECK(r.exit_code == 0);
-    CHECK(r.err.empty());
+    // stderr is not a terminal here: one progress line per step, and nothing else.
+    for (const std::string& line : lines_of(r.err)) CHECK_THAT(line, Catch::StartsWith("featurelines: ["));
     CHECK(fs::exists(dir.file("lines.obj")));
     CHECK(read_bytes(dir.file("lines.obj")).find("\nl ") == std::string::npos);
   }
@@ -229,25 +244,75 @@ TEST_CASE("bad input: the program prints the message and exits non-zero") {
     const Run r = run_program(dir, "'" + dir.file("plane.xyz") + "' -o '" +
                                        dir.file("no/such/dir/lines.obj") + "'");
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: ") && Catch::Contains("lines.obj"));
+    CHECK_THAT(last_line(r.err), Catch::StartsWith("featurelines: error: ") && Catch::Contains("lines.obj"));
   }
 }
 
-TEST_CASE("bad input: bad flags exit 2 with the usage") {
+TEST_CASE("bad input: a bad flag exits 2 with one line that names it") {
   TempDir dir("test_bad");
   const std::string input = "'" FEATURELINES_SAMPLES_DIR "/cube.ply'";
-  for (const std::string& arguments :
-       {input + " --no-such-flag", input + " --k", input + " --k abc", input + " --k 5x",
-        input + " --alpha 1e999", input + " --normals sideways", input + " --threads -1",
-        input + " --seed -3", input, std::string("-o x.obj"), input + " other.ply -o x.obj",
-        input + " --report=yes"}) {
+  const std::string out = " -o '" + dir.file("x.obj") + "'";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {input + " --no-such-flag", "--no-such-flag"},
+      {input + " --k", "--k needs a value"},
+      {input + " --k abc", "--k"},
+      {input + " --k 5x", "--k"},
+      {input + " --alpha 1e999", "--alpha"},
+      {input + " --normals sideways", "--normals"},
+      {input + " --threads -1", "--threads"},
+      {input + " --seed -3", "--seed"},
+      {input, "nothing to do"},
+      {std::string("-o x.obj"), "no input file"},
+      {input + " other.ply -o x.obj", "more than one input"},
+      {input + " --report=yes", "--report takes no value"},
+      // Issue 9: out-of-range values are refused, naming the flag, and a huge integer does
+      // not wrap around.
+      {input + out + " --min-crease-angle 400", "--min-crease-angle must be in [0, 90], got 400"},
+      {input + out + " --noise-threshold -1", "--noise-threshold must be in [0, 10], got -1"},
+      {input + out + " --max-new-edge-factor 1e308", "--max-new-edge-factor must be in"},
+      {input + out + " --gap-closing-factor 1e308", "--gap-closing-factor must be in"},
+      {input + out + " --k 2147483647", "--k must be an integer in [4, 1000], got 2147483647"},
+      {input + out + " --k 99999999999999999999", "--k must be an integer in"},
+      {input + out + " --long-branch 180", "--long-branch must be an integer in [1, 50]"},
+      {input + out + " --large-neighbor-depth 1000", "--large-neighbor-depth"},
+      {input + out + " --alpha 0", "--alpha must be in (0, 90], got 0"},
+      {input + out + " --polish=maybe", "--polish expects true or false"},
+      {input + out + " --no-polish=1", "--no-polish takes no value"},
+      {input + out + " --no-k", "unknown option '--no-k'"},
+  };
+  for (const auto& [arguments, message] : cases) {
     INFO(arguments);
     const Run r = run_program(dir, arguments);
     CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: ") && Catch::Contains("usage:"));
+    CHECK(lines_of(r.err).size() == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("featurelines: ") && Catch::Contains(message) &&
+                          Catch::Contains("see featurelines --help"));
+    CHECK_FALSE(fs::exists(dir.file("x.obj")));
   }
   const Run help = run_program(dir, "--help");
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("usage:") && Catch::Contains("--large-segment-size") &&
                            Catch::Contains("--max-new-edge-factor"));
+}
+
+TEST_CASE("bad input: --version, --quiet and --verbose") {
+  TempDir dir("test_bad");
+  const std::string input = "'" FEATURELINES_SAMPLES_DIR "/cube.ply'";
+  const std::string out = " -o '" + dir.file("x.obj") + "'";
+  const Run version = run_program(dir, "--version");
+  CHECK(version.exit_code == 0);
+  CHECK(version.out == "featurelines " FEATURELINES_VERSION_STRING "\n");
+  const Run quiet = run_program(dir, input + out + " --quiet");
+  CHECK(quiet.exit_code == 0);
+  CHECK(quiet.out.empty());
+  CHECK(quiet.err.empty());
+  const Run normal = run_program(dir, input + out);
+  CHECK(normal.exit_code == 0);
+  CHECK_THAT(normal.out, Catch::Contains("line vertices"));
+  // Not a terminal: one line per step, the last one at 100 %.
+  CHECK_THAT(last_line(normal.err), Catch::Equals("featurelines: [100%] done"));
+  const Run verbose = run_program(dir, input + out + " --verbose --no-polish");
+  CHECK(verbose.exit_code == 0);
+  CHECK_THAT(verbose.err, Catch::Contains("polish=false") && Catch::Contains("k=15") &&
+                              Catch::Contains("Table 1") && Catch::Contains("Table 2"));
 }

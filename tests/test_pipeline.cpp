@@ -56,7 +56,7 @@ TEST_CASE("pipeline: the report mirrors the paper's tables") {
 TEST_CASE("pipeline: without the steps of our own, the output is the paper's G_clean") {
   Parameters paper;
   paper.segmentation.peel_crease_boundaries = false;
-  paper.graph.polish = false;
+  paper.polish.enabled = false;
   const Result result = extract_feature_lines(cube_cloud(), paper);
   CHECK(result.lines.n_vertices() == result.report.g_clean.vertices);
   CHECK(result.lines.n_edges() == result.report.g_clean.edges);

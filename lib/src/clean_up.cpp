@@ -10,7 +10,9 @@
 
 namespace featurelines {
 
-FeatureGraph clean_up(FeatureGraph graph, int min_component_size, int long_branch) {
+FeatureGraph clean_up(FeatureGraph graph, const CleanUpParameters& parameters) {
+  const int min_component_size = parameters.min_component_size;
+  const int long_branch = parameters.long_branch;
   if (min_component_size < 0) throw InvalidInput("clean_up: min_component_size must be >= 0");
   if (long_branch < 1) throw InvalidInput("clean_up: LONG_BRANCH must be >= 1");
   // Small components are noise.

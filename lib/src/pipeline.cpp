@@ -12,6 +12,7 @@
 #include "featurelines/refine_vertices.h"
 #include "featurelines/segment_graph.h"
 #include "featurelines/peel_boundaries.h"
+#include "featurelines/polish.h"
 #include "featurelines/segmentation.h"
 
 #include "large_buffers.h"
@@ -24,15 +25,6 @@
 
 namespace featurelines {
 namespace {
-
-void check_graph_parameters(const GraphParameters& p) {
-  if (p.large_segment_size < 0)
-    throw InvalidInput("large_segment_size must be >= 0 (0 selects the mean segment size)");
-  if (p.large_neighbor_search_depth < 0)
-    throw InvalidInput("large_neighbor_search_depth must be >= 0");
-  if (p.long_branch < 1) throw InvalidInput("long_branch must be >= 1");
-  if (p.min_component_size < 0) throw InvalidInput("min_component_size must be >= 0");
-}
 
 GraphSize size_of(const FeatureGraph& g) { return {g.vertex_count(), g.edge_count()}; }
 
@@ -84,10 +76,11 @@ LineMesh to_line_mesh(const FeatureGraph& g_clean, const std::vector<Vec3>& posi
 
 Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& parameters,
                              const Progress& progress, const std::vector<Vec3>* input_normals) {
-  check_graph_parameters(parameters.graph);
-  if (parameters.threads < 0) throw InvalidInput("threads must be >= 0 (0 = all cores)");
+  validate(parameters);
   const ThreadScope threads(parameters.threads);
   const GraphParameters& gp = parameters.graph;
+  const PolishParameters& pp = parameters.polish;
+  const CleanUpParameters cleaning{gp.min_component_size, gp.long_branch};
 
   Result result;
   Report& report = result.report;
@@ -122,7 +115,7 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   if (parameters.segmentation.peel_crease_boundaries) {
     BoundaryPeelingParameters peeling;
     peeling.large_segment_size = Index(large_segment_size);
-    peeling.min_crease_angle_degrees = gp.min_crease_angle_degrees;
+    peeling.min_crease_angle_degrees = parameters.min_crease_angle_degrees;
     peel_crease_boundaries(step1.one_rings, step1.normals, peeling, step1.segmentation);
   }
   const SegmentGraph g_all = build_segment_graph(points, step1.one_rings, step1.segmentation,
@@ -144,14 +137,13 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   report.g_pruned_branches = size_of(graph);
 
   graph = remove_wrong_endings(std::move(graph), g_all.representative_point, gp.long_branch);
-  if (gp.polish) {
-    // Ours (with step 7): Algorithm 3 is one pass in index order, so a removal can leave a
-    // one-edge tail that folds back where a vertex was already passed; grow and connect would
-    // then grow from it backwards. Passes with LONG_BRANCH 2 (tails of one edge; rule 2 as
-    // in every pass) until none removes an edge.
+  if (pp.enabled && pp.repeat_short_ending_removal) {
+    // Step 7, item 0 (polish.h): passes for the one-edge tails a pass leaves (rule 2 as in
+    // every pass) until none removes an edge.
     for (std::size_t before = graph.edge_count() + 1; graph.edge_count() != before;) {
       before = graph.edge_count();
-      graph = remove_wrong_endings(std::move(graph), g_all.representative_point, 2);
+      graph = remove_wrong_endings(std::move(graph), g_all.representative_point,
+                                   pp.short_ending_long_branch);
     }
   }
   report.seconds_wrong_endings = clock.next(0.93, "grow and connect");
@@ -161,7 +153,7 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   report.seconds_grow_connect = clock.next(0.97, "G_clean");
   report.g_grown = size_of(graph);
 
-  graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
+  graph = clean_up(std::move(graph), cleaning);
   report.seconds_clean = clock.next(0.98, "polishing");
   report.g_clean = size_of(graph);
 
@@ -171,20 +163,20 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   // chains at the corners where three creases meet, and clean up again.
   // New corner vertices get positions after the representative points.
   std::vector<Vec3> positions = g_all.representative_point;
-  if (gp.polish) {
+  if (pp.enabled) {
     RefinementParameters refinement;
-    refinement.min_crease_angle_degrees = gp.min_crease_angle_degrees;
+    refinement.min_crease_angle_degrees = parameters.min_crease_angle_degrees;
     refine_vertices(graph, points, step1, g_all, refinement, positions);
     graph = merge_close_vertices(std::move(graph), positions,
-                                 0.75 * median_edge_length(graph, positions));
-    graph = break_short_cycles(std::move(graph), positions, 12);
+                                 pp.merge_radius_factor * median_edge_length(graph, positions));
+    graph = break_short_cycles(std::move(graph), positions, pp.max_short_cycle_edges);
     GapClosingParameters closing;
-    closing.max_gap = gp.gap_closing_factor * median_edge_length(graph, positions);
+    closing.max_gap = pp.gap_closing_factor * median_edge_length(graph, positions);
     graph = close_gaps(std::move(graph), positions, closing);
-    graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
+    graph = clean_up(std::move(graph), cleaning);
     graph = slide_junctions_to_corners(std::move(graph), positions);
-    graph = remove_spikes_at_junctions(std::move(graph), positions, 60);
-    graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
+    graph = remove_spikes_at_junctions(std::move(graph), positions, pp.max_spike_angle_degrees);
+    graph = clean_up(std::move(graph), cleaning);
   }
   report.seconds_polish = clock.next(1.0, "done");
   report.g_polished = size_of(graph);

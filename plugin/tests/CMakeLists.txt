@@ -22,6 +22,7 @@ target_link_libraries(plugin_check_lines PRIVATE featurelines featurelines_tools
 set(_prefix "${CMAKE_CURRENT_BINARY_DIR}/meshlab-prefix")
 set(_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(_mlx "${PROJECT_SOURCE_DIR}/samples/feature_lines.mlx")
+set(_mlx_all "${PROJECT_SOURCE_DIR}/samples/feature_lines_all_parameters.mlx")
 set(_mesh "${FEATURELINES_DATA_DIR}/fandisk_pmp.off")
 set(_count 20000)
 set(_cloud "${_work}/fandisk_20k.ply")
@@ -41,12 +42,22 @@ add_test(NAME meshlab_plugin.dump_lists_filter_and_parameters
   COMMAND ${_runner} dump --prefix "${_prefix}" --mlx "${_mlx}" --work "${_work}/dump")
 set_tests_properties(meshlab_plugin.dump_lists_filter_and_parameters
   PROPERTIES FIXTURES_REQUIRED meshlab_prefix TIMEOUT 180)
+add_test(NAME meshlab_plugin.dump_lists_all_parameters_filter
+  COMMAND ${_runner} dump --prefix "${_prefix}" --mlx "${_mlx_all}" --work "${_work}/dump_all")
+set_tests_properties(meshlab_plugin.dump_lists_all_parameters_filter
+  PROPERTIES FIXTURES_REQUIRED meshlab_prefix TIMEOUT 180)
 
 add_test(NAME meshlab_plugin.sample_script_equals_cli_and_finds_edges
   COMMAND ${_runner} sample --prefix "${_prefix}" --mlx "${_mlx}" --work "${_work}/sample"
           --cloud "${_cloud}" --cli "$<TARGET_FILE:featurelines_cli>"
           --checker "$<TARGET_FILE:plugin_check_lines>" --mesh "${_mesh}" --count ${_count})
 set_tests_properties(meshlab_plugin.sample_script_equals_cli_and_finds_edges
+  PROPERTIES FIXTURES_REQUIRED "meshlab_prefix;fandisk_cloud" TIMEOUT 900)
+add_test(NAME meshlab_plugin.all_parameters_script_equals_cli
+  COMMAND ${_runner} sample --prefix "${_prefix}" --mlx "${_mlx_all}" --work "${_work}/sample_all"
+          --cloud "${_cloud}" --cli "$<TARGET_FILE:featurelines_cli>"
+          --checker "$<TARGET_FILE:plugin_check_lines>" --mesh "${_mesh}" --count ${_count})
+set_tests_properties(meshlab_plugin.all_parameters_script_equals_cli
   PROPERTIES FIXTURES_REQUIRED "meshlab_prefix;fandisk_cloud" TIMEOUT 900)
 
 add_test(NAME meshlab_plugin.bad_input_fails_without_crash

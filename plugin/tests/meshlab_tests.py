@@ -23,8 +23,8 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
-FILTER = "Extract Feature Lines from Point Cloud"
-FAILED_PREFIX = FILTER + " failed: "
+# The filter a case runs is the one its script names (samples/feature_lines.mlx: the basic
+# filter; samples/feature_lines_all_parameters.mlx: the one with every parameter).
 TYPE_NAMES = {"RichInt": "Int", "RichFloat": "Float", "RichBool": "Bool",
               "RichEnum": "Enum", "RichAbsPerc": "AbsPerc"}
 
@@ -67,12 +67,17 @@ def signal_status(status):
     return 0
 
 
-def mlx_parameters(path):
+def mlx_filter(path):
+    """The name of the one filter of a script, and its parameters' attributes."""
     root = ET.parse(path).getroot()
-    filters = [f for f in root.iter("filter") if f.get("name") == FILTER]
+    filters = list(root.iter("filter"))
     if len(filters) != 1:
-        raise SystemExit("%s: expected one <filter name=\"%s\">" % (path, FILTER))
-    return [p.attrib for p in filters[0].iter("Param")]
+        raise SystemExit("%s: expected one <filter>" % path)
+    return filters[0].get("name"), [p.attrib for p in filters[0].iter("Param")]
+
+
+def mlx_parameters(path):
+    return mlx_filter(path)[1]
 
 
 def case_dump(a):
@@ -86,6 +91,7 @@ def case_dump(a):
     text = open(dump, encoding="utf-8", errors="replace").read()
     # Sections look like "\section f12 NAME \n\n INFO\n<H2> Parameters </h2>\n<TABLE>..."
     sections = re.split(r"\n\\section f\d+ ", text)
+    FILTER = mlx_filter(a.mlx)[0]
     ours = [s for s in sections if s.startswith(FILTER + " \n")]
     if not check(len(ours) == 1, "the dump lists the filter '%s' once (found %d)"
                  % (FILTER, len(ours))):
@@ -146,6 +152,8 @@ def write_ascii_ply(path, points):
 
 
 def case_bad(a):
+    FILTER = mlx_filter(a.mlx)[0]
+    FAILED_PREFIX = FILTER + " failed: "
     inputs = {
         "empty": [],
         "five_points": [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)],
@@ -166,6 +174,24 @@ def case_bad(a):
         check(bool(reasons), "%s: the log gives the filter's reason" % name)
         check("Problem with filter: " + FILTER in log, "%s: meshlabserver reports the failure" % name)
         check(not os.path.exists(out), "%s: nothing was written" % name)
+    # A value out of range is refused by the library's check, under the dialog's label.
+    cloud = os.path.join(a.work, "bad_plane_ok.ply")
+    write_ascii_ply(cloud, [(0.05 * i, 0.05 * j, 0.0) for i in range(20) for j in range(20)])
+    script = os.path.join(a.work, "bad_angle.mlx")
+    text = open(a.mlx).read()
+    text, count = re.subn(r'(name="MinCreaseAngleDegrees" type="RichFloat" value=")[^"]*"',
+                          r'\g<1>400"', text)
+    check(count == 1, "the script has the parameter MinCreaseAngleDegrees")
+    open(script, "w").write(text)
+    out = os.path.join(a.work, "bad_angle_lines.obj")
+    status, log = meshlabserver(a.prefix, ["-i", cloud, "-s", script, "-o", out, "-l", "x"],
+                                a.work, "bad_angle.log", timeout=300)
+    reasons = [l for l in log.splitlines() if FAILED_PREFIX in l]
+    print("  angle 400: exit %d; reason: %s" % (status, reasons[0] if reasons else "(none)"))
+    check(status != 0 and signal_status(status) == 0,
+          "angle 400: meshlabserver fails without a crash (exit %d)" % status)
+    check(any("'Min crease angle (deg)' must be in [0, 90], got 400" in r for r in reasons),
+          "angle 400: the reason names the parameter and its range")
     return finish()
 
 

@@ -3,10 +3,17 @@
 #pragma once
 
 #include "featurelines/feature_graph.h"
-#include "featurelines/parameters.h"
 #include "featurelines/segment_graph.h"
 
 namespace featurelines {
+
+/// Weight of a G_all edge between two small segments in the minimum spanning tree (step 3).
+enum class MstWeights {
+  /// The paper: 1/distance of the representative points. Keeps the gaps small (section 3).
+  reciprocal_distance,
+  /// The distance itself: section 3's counter-example (figures 15b and 17), for comparison.
+  euclidean_distance,
+};
 
 /// Prim's minimum spanning tree (forest, if G_all is not connected) of G_all, with weight
 /// 1/distance between the representative points of two small segments, and a weight larger

@@ -2,7 +2,6 @@
 // (paper sections 2.3 and 2.6.4).
 #pragma once
 
-#include "featurelines/parameters.h"
 #include "featurelines/segmentation.h"
 #include "featurelines/types.h"
 

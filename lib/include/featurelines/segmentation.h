@@ -4,12 +4,53 @@
 // neighbours) -> normal by PCA -> region growing with the thresholds alpha and beta.
 #pragma once
 
-#include "featurelines/parameters.h"
 #include "featurelines/types.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace featurelines {
+
+/// How the normal of each point is estimated (step 1).
+enum class NormalEstimation {
+  /// The seed paper: PCA of the point and its 1-ring (Delaunay) neighbours. Very local, so
+  /// it separates the two sides of a crease sharply, but it is sensitive to noise.
+  one_ring_pca,
+  /// PCA of the k nearest neighbours: smoother, more robust to noise, blurs the crease.
+  knn_pca,
+  /// The normals that came with the input (an error if it has none).
+  input,
+  /// one_ring_pca on clean clouds, knn_pca on noisy ones, decided by the median plane-fit
+  /// residual of the k nearest neighbours (estimate_noise_level) against noise_threshold.
+  automatic,
+};
+
+/// Parameters of step 1, the first-order segmentation.
+struct SegmentationParameters {
+  /// Number of nearest neighbours from which the 1-ring is triangulated. >= 4.
+  int k = 15;
+  /// Maximum angle in degrees between the normals of two adjacent points of one segment.
+  double alpha_degrees = 8.0;
+  /// Maximum angle in degrees between a candidate's normal and the segment's reference
+  /// normal (the seed's normal): the segment cannot grow over a sharp edge.
+  double beta_degrees = 30.0;
+  /// Normal estimation variant.
+  NormalEstimation normals = NormalEstimation::automatic;
+  /// For NormalEstimation::automatic: above this noise level (plane-fit residual per mean
+  /// neighbour distance) the cloud counts as noisy. Measured on the benchmark's clouds:
+  /// clean ones <= 0.037 (curved parts included), 0.1% noise of the diagonal >= 0.062.
+  double noise_threshold = 0.05;
+  /// For NormalEstimation::automatic: above this noise level the normals come from the 2k
+  /// nearest neighbours (measured: 0.26-0.38 at 0.5% noise of the diagonal, 0.12-0.17 at
+  /// 0.2% but for one split mesh at 0.26).
+  double high_noise_threshold = 0.24;
+  /// Seed of the generator that picks region-growing seeds (the paper picks them randomly).
+  std::uint64_t seed = 1;
+  /// Step 1b (ours): where two large segments meet at a crease with no small segment
+  /// between them (shallow creases), peel the boundary points into small segments
+  /// (peel_boundaries.h). false gives the paper's segmentation.
+  bool peel_crease_boundaries = true;
+};
 
 /// The k nearest neighbours of every point (the point itself excluded), nearest first:
 /// list i of the result. Ties are broken by index, so the result is deterministic.

@@ -1,0 +1,37 @@
+// Step 7 (ours, not in the paper): the options of the polishing of the paper's G_clean.
+//
+// The step's units are refine_vertices.h, clean_up.h (merge_close_vertices,
+// break_short_cycles, slide_junctions_to_corners, remove_spikes_at_junctions) and
+// close_gaps.h; pipeline.cpp composes them in the order README's "Step 7" describes.
+#pragma once
+
+namespace featurelines {
+
+/// Parameters of step 7. Lengths are factors of the median edge length of the line graph
+/// at that point, so that nothing depends on the scale of the cloud.
+struct PolishParameters {
+  /// Step 7 on. false gives the paper's G_clean (and switches repeat_short_ending_removal
+  /// off with it, so that the output is the paper's exactly).
+  bool enabled = true;
+  /// Step 7, item 0, which runs inside step 5 (only with `enabled`): Algorithm 3 is one pass
+  /// in index order, so a removal can leave a one-edge tail that folds back where a vertex
+  /// was already passed, and grow and connect would grow from it backwards. Further passes
+  /// with LONG_BRANCH `short_ending_long_branch` follow until none removes an edge.
+  bool repeat_short_ending_removal = true;
+  /// LONG_BRANCH of those passes: 2 removes tails of one edge only.
+  int short_ending_long_branch = 2;
+  /// Item 2: line vertices closer than this factor times the median edge merge (chains
+  /// that run along one crease then coincide); below 1, so consecutive vertices of one
+  /// chain do not merge.
+  double merge_radius_factor = 0.75;
+  /// Item 3: the longest cycle (in edges) that break_short_cycles may break.
+  int max_short_cycle_edges = 12;
+  /// Item 4: line ends closer than this factor times the median edge length are joined by
+  /// direction. 0 disables gap closing.
+  double gap_closing_factor = 6.0;
+  /// Item 6: a degree-2 vertex near a junction whose two edges meet at less than this angle
+  /// (degrees) is a spike and goes.
+  double max_spike_angle_degrees = 60.0;
+};
+
+}  // namespace featurelines
