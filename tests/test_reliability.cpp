@@ -49,7 +49,10 @@ Run run_program(const TempDir& dir, const std::string& arguments) {
   Run run;
   if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
   run.out = read_bytes(dir.file("out.txt"));
-  run.err = read_bytes(dir.file("err.txt"));
+  // Off a terminal the progress goes to stderr one line per step; only the rest counts here.
+  std::istringstream err(read_bytes(dir.file("err.txt")));
+  for (std::string line; std::getline(err, line);)
+    if (line.rfind("featurelines: [", 0) != 0) run.err += line + "\n";
   return run;
 }
 
