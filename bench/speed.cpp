@@ -7,7 +7,9 @@
 // (100k by default) our whole pipeline and CGAL::compute_vcm run side by side on the same
 // cloud in this process, with the radii of CGAL's edges example scaled to the spacing as
 // in the quality benchmark. Writes a Markdown table.
+#include "featurelines/errors.h"
 #include "featurelines/io.h"
+#include "featurelines/parameter_table.h"
 #include "featurelines/pipeline.h"
 #include "featurelines/tools/sampling.h"
 
@@ -43,6 +45,9 @@ using Clock = std::chrono::steady_clock;
 
 struct Options {
   std::vector<std::size_t> sizes{10000, 100000, 1000000, 4000000};
+  // --params: changes from the defaults, for the in-process runs and as the program's flags.
+  featurelines::Parameters parameters;
+  std::vector<std::string> cli_flags;
   std::string cli;
   std::string scratch;
   std::string out;
@@ -55,7 +60,9 @@ struct Options {
 const char* const kUsage =
     "usage: featurelines_speed --cli PATH --scratch DIR [--out FILE.md] [--sizes N,N,...]\n"
     "                          [--threads T] [--repeats R] [--vcm-size N (0: none)]\n"
-    "                          [--memory-size N (0: none)]\n";
+    "                          [--memory-size N (0: none)] [--params \"k=20,polish=0,...\"]\n"
+    "--params: parameters of the library's table (the program's flags without \"--\"),\n"
+    "comma-separated, for every run.\n";
 
 std::vector<std::size_t> parse_sizes(const std::string& text) {
   std::vector<std::size_t> sizes;
@@ -185,7 +192,24 @@ int main(int argc, char** argv) {
     else if (a == "--repeats") o.repeats = std::max(1, std::stoi(value()));
     else if (a == "--vcm-size") o.vcm_size = std::stoull(value());
     else if (a == "--memory-size") o.memory_size = std::stoull(value());
-    else {
+    else if (a == "--params") {
+      std::stringstream list(value());
+      for (std::string kv; std::getline(list, kv, ',');) {
+        const auto eq = kv.find('=');
+        const featurelines::ParameterDescriptor* d =
+            featurelines::find_parameter(kv.substr(0, eq));
+        try {
+          if (eq == std::string::npos || d == nullptr)
+            throw featurelines::InvalidInput("--params: unknown or valueless '" + kv + "'");
+          const double v = featurelines::parse_parameter_value(*d, kv.substr(eq + 1), kv.substr(0, eq));
+          d->set(o.parameters, v);
+          o.cli_flags.push_back("--" + std::string(d->flag) + "=" + featurelines::format_parameter_value(*d, v));
+        } catch (const featurelines::InvalidInput& e) {
+          std::fprintf(stderr, "%s\n%s", e.what(), kUsage);
+          return 2;
+        }
+      }
+    } else {
       std::fprintf(stderr, "unknown option %s\n%s", a.c_str(), kUsage);
       return 2;
     }
@@ -234,8 +258,10 @@ int main(int argc, char** argv) {
     row.best.wall = 1e300;
     for (int rep = 0; rep < o.repeats; ++rep) {
       const std::string obj = o.scratch + "/lines_" + std::to_string(n) + ".obj";
-      const Run r = run_child({o.cli, ply, "-o", obj, "--report", "--threads",
-                               std::to_string(o.threads)},
+      std::vector<std::string> args{o.cli, ply, "-o", obj, "--report", "--threads",
+                                    std::to_string(o.threads)};
+      args.insert(args.end(), o.cli_flags.begin(), o.cli_flags.end());
+      const Run r = run_child(args,
                               o.scratch + "/report_" + std::to_string(n) + ".txt");
       if (r.status != 0) {
         std::fprintf(stderr, "the CLI failed on %s (status %d)\n", ply.c_str(), r.status);
@@ -294,7 +320,7 @@ int main(int argc, char** argv) {
     const double example_spacing = std::sqrt(area / double(fandisk.vertices.size()));
     const double offset_radius = 0.2 / example_spacing * spacing;
     const double convolution_radius = 0.1 / example_spacing * spacing;
-    featurelines::Parameters parameters;
+    featurelines::Parameters parameters = o.parameters;
     parameters.threads = o.threads;
     double ours = 1e300;
     for (int rep = 0; rep < o.repeats; ++rep) {
@@ -311,7 +337,8 @@ int main(int argc, char** argv) {
     std::printf("  compute_vcm %.3f s, ratio %.1f\n", vcm, vcm / ours);
     md << "\n## Side by side with CGAL's VCM at " << with_commas(n) << " points\n\n"
        << "One program run, the same cloud (in memory, no I/O). Ours: `extract_feature_lines`, "
-          "default parameters, "
+       << (o.cli_flags.empty() ? std::string("default parameters")
+                               : "parameters changed by --params") << ", "
        << o.threads << " threads, best of " << o.repeats << ". CGAL 5.5 `compute_vcm` (offset R = "
        << fixed(offset_radius, 4) << ", convolution r = " << fixed(convolution_radius, 4)
        << ", i.e. CGAL's edges example radii scaled to the spacing " << fixed(spacing, 4)
@@ -329,8 +356,10 @@ int main(int argc, char** argv) {
     // two seconds per million points).
     const std::size_t n = o.memory_size;
     const std::string ply = sampled_cloud(n);
-    const Run r = run_child({o.cli, ply, "-o", o.scratch + "/lines_" + std::to_string(n) + ".obj",
-                             "--threads", std::to_string(o.threads)},
+    std::vector<std::string> args{o.cli, ply, "-o", o.scratch + "/lines_" + std::to_string(n) + ".obj",
+                                  "--threads", std::to_string(o.threads)};
+    args.insert(args.end(), o.cli_flags.begin(), o.cli_flags.end());
+    const Run r = run_child(args,
                             o.scratch + "/report_" + std::to_string(n) + ".txt");
     if (r.status != 0) {
       std::fprintf(stderr, "the CLI failed on %s (status %d)\n", ply.c_str(), r.status);

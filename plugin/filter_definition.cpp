@@ -43,8 +43,8 @@ const char* filter_info(FilterVariant variant) {
            "with steps of our own): a new layer <i>Feature lines</i> of vertices and edges; "
            "Tables 1 and 2 of the paper go to the log. The other parameters are in "
            "<i>Extract Feature Lines from Point Cloud (all parameters)</i>.";
-  return "Closed sharp feature lines of the current layer's points (Demarsin et al. 2005, "
-         "with steps of our own), with every parameter of the library. Hover a parameter for "
+  // One line: with 19 parameters, every line of text above them counts on a 768-pixel screen.
+  return "<i>Extract Feature Lines from Point Cloud</i> with every parameter; hover one for "
          "what it does.";
 }
 

@@ -135,7 +135,9 @@ QString FilterFeatureLinesPlugin::filterName(FilterIDType filter) const {
 }
 
 QString FilterFeatureLinesPlugin::filterInfo(FilterIDType filter) const {
-  return QString(fl::meshlab::filter_info(variantOf(filter))) +
+  if (variantOf(filter) == FilterVariant::all_parameters)
+    return fl::meshlab::filter_info(FilterVariant::all_parameters);
+  return QString(fl::meshlab::filter_info(FilterVariant::basic)) +
          "<br>See: <i>K. Demarsin et al.</i>, <b>\"Detection of feature lines in a point cloud "
          "by combination of first order segmentation and graph theory\"</b>, Report TW 440, "
          "October 2005.";
