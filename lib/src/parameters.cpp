@@ -40,10 +40,15 @@ const char* const kStep7 = "step 7, polishing (ours, not in the paper)";
 const char* const kOther = "other";
 
 // HOW TO ADD A PARAMETER: add its field (with its default and a comment saying why) to the
-// options struct of its stage, then one entry here. The program's flag and --help, the
-// MeshLab dialog and scripts (regenerate samples/*.mlx with `featurelines_docs mlx`), the
-// benchmarks and validate() follow; README's table must then be regenerated
-// (`featurelines_docs readme`), which test_parameters checks.
+// options struct of its stage (segmentation.h, graph_parameters.h, polish.h, or Parameters
+// itself when stages share it), then one entry below. The program's flag and --help, the
+// MeshLab dialogs, the benchmarks' keys and validate() follow at once. Two generated texts
+// must then be refreshed, and tests say so when they are stale: README's parameter table
+// (test_parameters prints the table README should hold) and the shipped MeshLab scripts
+// (build/plugin/featurelines_mlx basic > samples/feature_lines.mlx, and `all` >
+// samples/feature_lines_all_parameters.mlx; ctest -R meshlab_plugin.script). Put it in
+// the basic group only if a user of the MeshLab dialog should see it first: that dialog
+// must still fit a 1366x768 screen (scripts/meshlab_dialog_screenshot.sh shows it).
 //
 // Fields: key, flag, MeshLab name, MeshLab label, --help placeholder, --help section,
 // help, MeshLab tooltip, kind, min, max, min exclusive, group, choices, accessors.
