@@ -5,7 +5,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "${CMAKE_CXX_COMPILER_ID}")
 endif()
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
-add_library(featurelines_fuzz_readers STATIC ${FEATURELINES_READER_SOURCES})
+add_library(featurelines_fuzz_readers STATIC ${FEATURELINES_READER_SOURCES}
+            ${PROJECT_SOURCE_DIR}/lib/src/large_buffers.cpp)
 target_include_directories(featurelines_fuzz_readers PUBLIC
   ${PROJECT_SOURCE_DIR}/lib/include ${PROJECT_SOURCE_DIR}/lib/src)
 target_link_libraries(featurelines_fuzz_readers PUBLIC OpenMeshCore)

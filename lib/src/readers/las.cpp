@@ -109,7 +109,7 @@ PointCloud read_las(Input& in) {
   PointCloud cloud;
   cloud.points.reserve(static_cast<std::size_t>(count));
   const std::size_t per_block = std::max<std::size_t>(1, (std::size_t(1) << 20) / record_length);
-  std::vector<char> block(per_block * record_length);
+  std::vector<char> block(std::min<std::uint64_t>(per_block, count) * record_length);
   double largest = 0;
   std::uint64_t done = 0;
   while (done < count) {

@@ -3,6 +3,8 @@
 // before the vertices) or not read at all (elements after them).
 #include "readers/readers.h"
 
+#include "large_buffers.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -371,21 +373,52 @@ void read_binary_vertices(Input& in, const Element& vertex, const VertexLayout& 
     }
     return;
   }
-  // Fixed-size records: a block of them at a time.
+  // Fixed-size records: a block of them at a time, straight into the arrays (sized by the
+  // header, which was checked against the file size).
   const std::size_t stride = static_cast<std::size_t>(vertex.min_binary_bytes());
+  const std::size_t n = static_cast<std::size_t>(vertex.count);
+  reserve_large(cloud.points, n);
+  cloud.points.resize(n);
+  if (layout.normals) {
+    reserve_large(cloud.normals, n);
+    cloud.normals.resize(n);
+  }
+  // The common case, float32 in the host's order, without the general decode.
+  bool plain = !swap;
+  for (int f = 0; f < used; ++f) plain = plain && types[f] == Type::kFloat32;
   const std::size_t per_block = std::max<std::size_t>(1, (std::size_t(1) << 20) / stride);
-  std::vector<char> block(per_block * stride);
-  std::uint64_t done = 0;
-  while (done < vertex.count) {
-    const std::size_t want =
-        static_cast<std::size_t>(std::min<std::uint64_t>(per_block, vertex.count - done));
+  std::vector<char> block(std::min(per_block, n) * stride);
+  std::size_t done = 0;
+  while (done < n) {
+    const std::size_t want = std::min(per_block, n - done);
     const std::size_t got = in.read(block.data(), want * stride);
     const std::size_t whole = got / stride;
-    for (std::size_t r = 0; r < whole; ++r)
-      store(reinterpret_cast<const unsigned char*>(block.data()) + r * stride, done + r,
-            [&](const unsigned char* record, int f) { return record + offsets[f]; });
+    for (std::size_t r = 0; r < whole; ++r) {
+      const unsigned char* record = reinterpret_cast<const unsigned char*>(block.data()) + r * stride;
+      float v[6];
+      if (plain) {
+        for (int f = 0; f < used; ++f) std::memcpy(&v[f], record + offsets[f], 4);
+        bool finite = true;
+        for (int f = 0; f < used; ++f) finite = finite && std::isfinite(v[f]);
+        if (!finite)
+          for (int f = 0; f < used; ++f)
+            check_binary_coordinate(in, v[f], f < 3 ? "coordinate" : "normal", done + r);
+      } else {
+        for (int f = 0; f < used; ++f) {
+          const double wide = decode(record + offsets[f], types[f], swap);
+          check_binary_coordinate(in, wide, f < 3 ? "coordinate" : "normal", done + r);
+          v[f] = static_cast<float>(wide);
+        }
+      }
+      Vec3& p = cloud.points[done + r];
+      p[0] = v[0], p[1] = v[1], p[2] = v[2];
+      if (layout.normals) {
+        Vec3& q = cloud.normals[done + r];
+        q[0] = v[3], q[1] = v[4], q[2] = v[5];
+      }
+    }
     done += whole;
-    if (whole < want) truncated_vertices(in, done, vertex.count);
+    if (whole < want) truncated_vertices(in, done, n);
   }
 }
 
@@ -472,8 +505,10 @@ PointCloud read_ply(Input& in) {
     if (binary) skip_binary_element(in, e, swap);
     else skip_ascii_element(in, e);
   }
-  cloud.points.reserve(static_cast<std::size_t>(vertex->count));
-  if (layout.normals) cloud.normals.reserve(static_cast<std::size_t>(vertex->count));
+  if (!binary || vertex->has_lists()) {  // (the fixed-size binary path sizes its own)
+    cloud.points.reserve(static_cast<std::size_t>(vertex->count));
+    if (layout.normals) cloud.normals.reserve(static_cast<std::size_t>(vertex->count));
+  }
   if (binary) read_binary_vertices(in, *vertex, layout, swap, cloud);
   else read_ascii_vertices(in, *vertex, layout, cloud);
 
