@@ -542,6 +542,12 @@ TEST_CASE("readers: text layouts are detected, never a column taken as normals u
     CHECK(cc.normals.empty());
     require_same(cc.points, {Vec3(1, 2, 3)});
   }
+  SECTION("commas in .xyz and .txt when a line is one word") {
+    const PointCloud cloud = read_as(dir, "k.txt", "x,y,z,nx,ny,nz\n1,2,3,0,0,1\n");
+    require_same(cloud.points, {Vec3(1, 2, 3)});
+    require_same(cloud.normals, {Vec3(0, 0, 1)});
+    require_same(read_as(dir, "k.xyz", "1,2,3\n4,5,6\n").points, {Vec3(1, 2, 3), Vec3(4, 5, 6)});
+  }
   SECTION("columns chosen by the caller") {
     ReadOptions options;
     options.text_columns = "nx ny nz x y z";

@@ -87,13 +87,21 @@ PointCloud read_text(Input& in, TextFlavour flavour, const std::string& columns)
     source = "as chosen";
   }
 
-  char separator = flavour == TextFlavour::kCsv ? '\0' : ' ';  // '\0': not yet known
+  // The separator, from the first line that is not a comment: in .csv ';' if there is one,
+  // else ','; in the others white space, unless the line is one word with ',' or ';' in it
+  // ("1,2,3"; but "1,5 2 3" stays a bad number, not a comma-separated line).
+  char separator = '\0';  // not yet known
   std::vector<std::string_view> w;
   auto split = [&](std::string_view line) {
-    if (separator == '\0')
-      separator = line.find(';') != std::string_view::npos   ? ';'
-                  : line.find(',') != std::string_view::npos ? ','
-                                                             : ' ';
+    if (separator == '\0') {
+      bool semicolon = line.find(';') != std::string_view::npos;
+      bool comma = line.find(',') != std::string_view::npos;
+      if (flavour != TextFlavour::kCsv) {
+        split_words(line, w);
+        if (w.size() != 1) comma = semicolon = false;
+      }
+      separator = semicolon ? ';' : comma ? ',' : ' ';
+    }
     if (separator == ' ') {
       split_words(line, w);
       return;
