@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <set>
 
 namespace featurelines::detail {
 namespace {
@@ -109,6 +110,7 @@ Header read_header(Input& in) {
   Header h;
   bool have_format = false;
   std::vector<std::string_view> w;
+  std::set<std::string> element_names, property_names;  // property names of the last element
   while (true) {
     if (!in.next_line(line)) in.fail("the header has no 'end_header' line (the file ends first)");
     if (in.position() > kMaxHeader)
@@ -137,8 +139,9 @@ Header read_header(Input& in) {
       if (!parse_count(w[2], e.count))
         in.fail_line("the count of element " + quoted(w[1]) + " is " + quoted(w[2]) +
                      ", not a non-negative integer");
-      for (const Element& other : h.elements)
-        if (other.name == e.name) in.fail_line("a second element " + quoted(w[1]));
+      // Sets, not scans: a 1 MiB header may declare 80,000 elements or properties.
+      if (!element_names.insert(e.name).second) in.fail_line("a second element " + quoted(w[1]));
+      property_names.clear();
       h.elements.push_back(std::move(e));
     } else if (key == "property") {
       if (h.elements.empty()) in.fail_line("a 'property' line before any 'element' line");
@@ -157,10 +160,9 @@ Header read_header(Input& in) {
         p.name = std::string(w[2]);
       }
       Element& e = h.elements.back();
-      for (const Property& other : e.properties)
-        if (other.name == p.name)
-          in.fail_line("property " + quoted(p.name) + " appears twice in element " +
-                       quoted(e.name));
+      if (!property_names.insert(p.name).second)
+        in.fail_line("property " + quoted(p.name) + " appears twice in element " +
+                     quoted(e.name));
       e.properties.push_back(std::move(p));
     } else {
       in.fail_line("unknown header keyword " + quoted(key));
@@ -445,13 +447,16 @@ std::string describe(const Header& h, const Element& vertex, const VertexLayout&
     bool used = false;
     for (int f = 0; f < 6; ++f)
       if (layout.field[f] == static_cast<int>(i) && (f < 3 || layout.normals)) used = true;
-    if (!used) ignored += (ignored.empty() ? "" : " ") + vertex.properties[i].name;
+    if (!used && ignored.size() < 200) ignored += (ignored.empty() ? "" : " ") + vertex.properties[i].name;
+    else if (!used && ignored.back() != '.') ignored += " ...";
   }
   if (!ignored.empty()) d += "; vertex properties not used: " + ignored;
   std::string others;
   for (const Element& e : h.elements)
-    if (&e != &vertex)
+    if (&e != &vertex && others.size() < 200)
       others += (others.empty() ? "" : ", ") + e.name + " (" + std::to_string(e.count) + ")";
+    else if (&e != &vertex && others.back() != '.')
+      others += ", ...";
   if (!others.empty()) d += "; other elements not read: " + others;
   return d;
 }
