@@ -20,7 +20,11 @@ set(FEATURELINES_TESTS
   test_tools
   test_end_to_end
   test_bad_input
+  test_degenerate
 )
+# Degenerate input must finish in time proportional to its size: a test that hangs fails
+# by this limit (seconds, also under the sanitizers), never by a timed assertion.
+set(FEATURELINES_TEST_TIMEOUT_test_degenerate 120)
 foreach(name IN LISTS FEATURELINES_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     add_executable(${name} ${name}.cpp)
@@ -29,6 +33,10 @@ foreach(name IN LISTS FEATURELINES_TESTS)
       FEATURELINES_DATA_DIR="${FEATURELINES_DATA_DIR}"
       FEATURELINES_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
       FEATURELINES_PROGRAM="$<TARGET_FILE:featurelines_cli>")
-    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+    set(timeout "")
+    if(DEFINED FEATURELINES_TEST_TIMEOUT_${name})
+      set(timeout PROPERTIES TIMEOUT ${FEATURELINES_TEST_TIMEOUT_${name}})
+    endif()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " ${timeout})
   endif()
 endforeach()

@@ -19,12 +19,17 @@ class BranchDepthSearch {
   int depth(const FeatureGraph& graph, Index from, Index first, int cap);
 
  private:
+  /// The number of edges, from `from` on, of the deepest path of a depth-first tree of
+  /// the branch (capped): a simple path found in linear time. `from` marked on entry.
+  int depth_first_tree_depth(const FeatureGraph& graph, Index from, Index first, int cap);
+
   struct Frame {
     Index vertex;
     std::size_t next;  ///< next neighbour to try
   };
   std::vector<char> on_path_;
   std::vector<Frame> stack_;
+  std::vector<Index> entered_;
 };
 
 }  // namespace featurelines::detail

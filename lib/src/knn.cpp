@@ -475,6 +475,40 @@ class Grid {
 
   std::size_t cell_count() const { return cell_key_.size(); }
 
+  /// The groups of more than `limit` exactly equal points, each as its input indices in
+  /// rank order; groups in order of their lowest rank. Equal points share a cell, so only
+  /// cells of more than `limit` points are looked at: on ordinary clouds few or none.
+  std::vector<std::vector<Index>> duplicate_groups(std::size_t limit, const Index* rank) const {
+    const auto rank_of = [rank](Index i) { return rank ? rank[i] : i; };
+    std::vector<std::vector<Index>> groups;
+    std::vector<GridPoint> cell;
+    for (std::size_t c = 0; c < cell_key_.size(); ++c) {
+      if (cell_first_[c + 1] - cell_first_[c] <= limit) continue;
+      cell.assign(sorted_.begin() + cell_first_[c], sorted_.begin() + cell_first_[c + 1]);
+      const auto less = [](const GridPoint& a, const GridPoint& b) {
+        if (a.x != b.x) return a.x < b.x;
+        if (a.y != b.y) return a.y < b.y;
+        return a.z < b.z;
+      };
+      std::sort(cell.begin(), cell.end(), less);
+      for (std::size_t first = 0, last; first < cell.size(); first = last) {
+        last = first + 1;
+        while (last < cell.size() && !less(cell[first], cell[last])) ++last;
+        if (last - first <= limit) continue;
+        std::vector<Index> group;
+        group.reserve(last - first);
+        for (std::size_t j = first; j < last; ++j) group.push_back(cell[j].id);
+        std::sort(group.begin(), group.end(),
+                  [&](Index a, Index b) { return rank_of(a) < rank_of(b); });
+        groups.push_back(std::move(group));
+      }
+    }
+    std::sort(groups.begin(), groups.end(), [&](const auto& a, const auto& b) {
+      return rank_of(a[0]) < rank_of(b[0]);
+    });
+    return groups;
+  }
+
   /// The k nearest of every point of cell c, into out (k per input index). Queries the
   /// grid cannot settle are appended to `unsettled`.
   /// The last settled query of a thread and its k-th distance.
@@ -682,6 +716,48 @@ void tree_neighbors(const std::vector<Vec3>& points, std::size_t kk,
   }
 }
 
+/// The k nearest of every point of a cloud with groups of more than k+1 equal points
+/// (`groups`, see Grid::duplicate_groups), exactly as if searched on the whole cloud, in
+/// time proportional to the cloud: a search among all copies would compare each copy with
+/// every other. Within a group every distance is 0, so ties go by rank: a copy among its
+/// group's k+1 lowest ranks has the other k of them as its neighbours, any other copy the
+/// k lowest; and a point outside the group can take at most k copies, the k lowest. So the
+/// k+1 lowest copies stand for the group in the search; the other copies get the k lowest.
+IndexLists neighbors_without_large_duplicate_groups(
+    const std::vector<Vec3>& points, std::size_t kk, const Index* rank,
+    const std::vector<std::vector<Index>>& groups) {
+  const std::size_t n = points.size();
+  std::vector<char> dropped(n, 0);
+  for (const auto& group : groups)
+    for (std::size_t j = kk + 1; j < group.size(); ++j) dropped[group[j]] = 1;
+  std::vector<Index> kept;  // index in the reduced cloud -> input index, in input order
+  for (std::size_t i = 0; i < n; ++i)
+    if (!dropped[i]) kept.push_back(Index(i));
+  std::vector<Vec3> reduced(kept.size());
+  std::vector<Index> reduced_rank(kept.size());
+  for (std::size_t r = 0; r < kept.size(); ++r) {
+    reduced[r] = points[kept[r]];
+    reduced_rank[r] = rank ? rank[kept[r]] : kept[r];  // same order as the ranks they stand for
+  }
+  const IndexLists found =
+      detail::k_nearest_neighbors_ranked(reduced, int(kk), reduced_rank.data());
+
+  IndexLists result;
+  result.offsets.resize(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) result.offsets[i] = Index(i * kk);
+  detail::reserve_large(result.items, n * kk);
+  result.items.resize(n * kk);
+  for (std::size_t r = 0; r < kept.size(); ++r) {
+    Index* out = result.items.data() + std::size_t(kept[r]) * kk;
+    for (Index q : found[r]) *out++ = kept[q];
+  }
+  for (const auto& group : groups)
+    for (std::size_t j = kk + 1; j < group.size(); ++j)
+      std::copy(group.begin(), group.begin() + std::ptrdiff_t(kk),
+                result.items.begin() + std::ptrdiff_t(std::size_t(group[j]) * kk));
+  return result;
+}
+
 }  // namespace
 
 std::vector<Index> detail::morton_order(const std::vector<Vec3>& points) {
@@ -723,7 +799,8 @@ IndexLists detail::k_nearest_neighbors_ranked(const std::vector<Vec3>& points, i
   const std::size_t n = points.size();
   if (n < std::size_t(k) + 1)
     throw InvalidInput("the point cloud has " + std::to_string(n) +
-                       " points; at least k+1 = " + std::to_string(k + 1) + " are needed");
+                       " points; at least k+1 = " + std::to_string(std::size_t(k) + 1) +
+                       " are needed");
   const std::size_t kk = std::size_t(k);
   if (n * kk > std::numeric_limits<Index>::max())
     throw InvalidInput("the point cloud has " + std::to_string(n) + " points; with k = " +
@@ -737,7 +814,12 @@ IndexLists detail::k_nearest_neighbors_ranked(const std::vector<Vec3>& points, i
   result.items.resize(n * kk);
 
   Grid grid;
-  if (kk > TopK::kCapacity || !grid.build(points)) {
+  const bool grid_usable = grid.build(points);
+  if (grid_usable) {
+    std::vector<std::vector<Index>> groups = grid.duplicate_groups(kk + 1, rank);
+    if (!groups.empty()) return neighbors_without_large_duplicate_groups(points, kk, rank, groups);
+  }
+  if (kk > TopK::kCapacity || !grid_usable) {
     tree_neighbors(points, kk, nullptr, rank, result.items.data());
     return result;
   }

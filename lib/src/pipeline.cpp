@@ -14,12 +14,15 @@
 #include "featurelines/peel_boundaries.h"
 #include "featurelines/segmentation.h"
 
+#include "cloud_checks.h"
 #include "large_buffers.h"
 
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 namespace featurelines {
@@ -82,8 +85,10 @@ LineMesh to_line_mesh(const FeatureGraph& g_clean, const std::vector<Vec3>& posi
 
 }  // namespace
 
-Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& parameters,
-                             const Progress& progress, const std::vector<Vec3>* input_normals) {
+namespace {
+
+Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parameters,
+                       const Progress& progress, const std::vector<Vec3>* input_normals) {
   check_graph_parameters(parameters.graph);
   if (parameters.threads < 0) throw InvalidInput("threads must be >= 0 (0 = all cores)");
   const ThreadScope threads(parameters.threads);
@@ -193,6 +198,75 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   result.normals = std::move(step1.normals);
   result.segment_of_point = std::move(step1.segmentation.segment_of_point);
   result.segment_is_large = g_all.is_large;
+  return result;
+}
+
+/// Where the steps see the cloud: point p at (p - offset) * 2^exponent. Both are exact in
+/// float: the power of two because it changes the exponents only, the offset because it is
+/// used only on an axis where it exceeds the size of the cloud 64 times, so that every
+/// coordinate there is within a factor 2 of it (Sterbenz: the difference is exact).
+struct Placement {
+  int exponent = 0;
+  float offset[3] = {0, 0, 0};
+  bool identity() const {
+    return exponent == 0 && offset[0] == 0 && offset[1] == 0 && offset[2] == 0;
+  }
+  Vec3 to_steps(const Vec3& p) const {
+    return Vec3(std::ldexp(p[0] - offset[0], exponent), std::ldexp(p[1] - offset[1], exponent),
+                std::ldexp(p[2] - offset[2], exponent));
+  }
+  Vec3 from_steps(const Vec3& q) const {
+    return Vec3(std::ldexp(q[0], -exponent) + offset[0], std::ldexp(q[1], -exponent) + offset[1],
+                std::ldexp(q[2], -exponent) + offset[2]);
+  }
+};
+
+/// The identity for a cloud of a size in [2^-20, 2^20] near the origin (and when there is
+/// nothing to place: no points, all equal, a non-finite coordinate; step 1 rejects those).
+/// Else the power of two that brings the size of the bounding box into [1, 2), and the
+/// offset of the axes far from the origin.
+Placement placement_of(const std::vector<Vec3>& points) {
+  Placement placement;
+  if (points.empty()) return placement;
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = points[0][d];
+  for (const Vec3& p : points)
+    for (int d = 0; d < 3; ++d) {
+      if (!std::isfinite(p[d])) return placement;
+      lo[d] = std::min(lo[d], double(p[d]));
+      hi[d] = std::max(hi[d], double(p[d]));
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (!(extent > 0)) return placement;
+  if (extent < 0x1.0p-20 || extent > 0x1.0p20) placement.exponent = -std::ilogb(extent);
+  for (int d = 0; d < 3; ++d) {
+    const float centre = float((lo[d] + hi[d]) / 2);
+    if (std::abs(centre) >= 64 * extent) placement.offset[d] = centre;
+  }
+  return placement;
+}
+
+}  // namespace
+
+// The steps work on float positions and their squared distances, which overflow beyond
+// 1e19 and lose their precision below 1e-19; a few use absolute floors near 1e-300; and
+// means of positions far from the origin keep fewer bits. So a cloud far from unit size or
+// far from the origin runs placed there exactly (see Placement): the same shape to the last
+// bit, hence the same decisions, all relative to the cloud; the lines are placed back.
+// Clouds of ordinary sizes and places run as they are.
+Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& parameters,
+                             const Progress& progress, const std::vector<Vec3>* input_normals) {
+  const Placement placement = placement_of(points);
+  if (placement.identity()) return run_algorithm_1(points, parameters, progress, input_normals);
+  // The input as given is checked first: the float resolution of its coordinates decides
+  // whether it is collinear, and a subnormal cloud scaled up would hide it.
+  check_graph_parameters(parameters.graph);
+  detail::check_segmentation_input(points, parameters.segmentation);
+  std::vector<Vec3> placed = detail::large_vector<Vec3>(points.size(), Vec3(0, 0, 0));
+  for (std::size_t i = 0; i < points.size(); ++i) placed[i] = placement.to_steps(points[i]);
+  Result result = run_algorithm_1(placed, parameters, progress, input_normals);
+  for (auto v : result.lines.vertices())
+    result.lines.set_point(v, placement.from_steps(result.lines.point(v)));
   return result;
 }
 

@@ -14,17 +14,23 @@ namespace detail {
 // Simple paths are enumerated depth first with an on-path mark (the "visited set" that
 // keeps a path simple when the graph has cycles, as after grow and connect), and the
 // search stops as soon as a path of `cap` edges exists. In a tree this visits each vertex
-// of the branch at most once. On a graph with many cycles the number of simple paths can
-// explode for a large cap, so a fixed work budget bounds it too; when it runs out, the
-// longest path found so far is returned (deterministic, a lower bound).
+// of the branch at most once. On a graph with cycles the number of simple paths grows
+// exponentially with the cap (the longest simple path is NP-hard), so the enumeration has
+// a fixed work budget: enough for every small cap (LONG_BRANCH 5 with vertex degrees up to
+// 8; the clouds of the tests and benchmarks need at most 130 steps), far too little to
+// matter for the running time. When it runs out, the depth is the
+// longer of the best path found so far and the deepest path of a depth-first tree of the
+// branch (each vertex visited once: linear time). Both are simple paths, so the depth is
+// never overstated; on a tree the second is exact.
 int BranchDepthSearch::depth(const FeatureGraph& graph, Index from, Index first, int cap) {
-  constexpr std::size_t work_budget = std::size_t(1) << 22;
+  constexpr std::size_t work_budget = std::size_t(1) << 12;
   int best = 1;  // the edge (from, first) itself
   if (cap <= 1) return 1;
   on_path_[from] = 1;
   on_path_[first] = 1;
   stack_.assign(1, Frame{first, 0});
   std::size_t work = 0;
+  bool exhausted = false;
   while (!stack_.empty()) {
     const Index v = stack_.back().vertex;
     const auto& adjacent = graph.neighbors(v);
@@ -35,7 +41,10 @@ int BranchDepthSearch::depth(const FeatureGraph& graph, Index from, Index first,
     }
     const Index u = adjacent[stack_.back().next++];
     if (on_path_[u]) continue;
-    if (++work > work_budget) break;
+    if (++work > work_budget) {
+      exhausted = true;
+      break;
+    }
     on_path_[u] = 1;
     stack_.push_back(Frame{u, 0});
     best = std::max(best, static_cast<int>(stack_.size()));  // edges = path vertices - 1
@@ -43,8 +52,38 @@ int BranchDepthSearch::depth(const FeatureGraph& graph, Index from, Index first,
   }
   for (const Frame& f : stack_) on_path_[f.vertex] = 0;
   stack_.clear();
+  if (exhausted) best = std::max(best, depth_first_tree_depth(graph, from, first, cap));
   on_path_[from] = 0;
   return std::min(best, cap);
+}
+
+// The marks stay set until the end (each vertex is entered once), then are cleared
+// through the list of entered vertices; `from` is marked by the caller.
+int BranchDepthSearch::depth_first_tree_depth(const FeatureGraph& graph, Index from,
+                                              Index first, int cap) {
+  int best = 1;
+  entered_.assign(1, first);
+  on_path_[first] = 1;
+  stack_.assign(1, Frame{first, 0});
+  while (!stack_.empty() && best < cap) {
+    const Index v = stack_.back().vertex;
+    const auto& adjacent = graph.neighbors(v);
+    if (stack_.back().next == adjacent.size()) {
+      stack_.pop_back();
+      continue;
+    }
+    const Index u = adjacent[stack_.back().next++];
+    if (on_path_[u]) continue;
+    on_path_[u] = 1;
+    entered_.push_back(u);
+    stack_.push_back(Frame{u, 0});
+    best = std::max(best, static_cast<int>(stack_.size()));
+  }
+  for (Index v : entered_) on_path_[v] = 0;
+  on_path_[from] = 1;
+  stack_.clear();
+  entered_.clear();
+  return best;
 }
 
 }  // namespace detail

@@ -5,6 +5,7 @@
 #include "featurelines/errors.h"
 
 #include "angle_checks.h"
+#include "cloud_checks.h"
 #include "large_buffers.h"
 #include "local_pca.h"
 #include "spatial_order.h"
@@ -28,24 +29,62 @@ void check_parameters(const SegmentationParameters& parameters) {
   detail::check_threshold_angle(parameters.beta_degrees, "beta");
 }
 
+/// Whether the cloud has a surface at all: two dimensions of spread beyond the rounding of
+/// its coordinates. Decided without reference to the scale or the offset: the PCA runs on
+/// the points centred and divided by the bounding-box size (in double, so that squares of
+/// coordinates near 1e30 cannot overflow nor those near 1e-40 underflow), and the spread
+/// across the principal axis is compared with the float resolution of the coordinates,
+/// not with the spread along it: exactly collinear points are off their line by rounding
+/// only, while two patches a million sizes apart still have a real width.
+void check_spread(const std::vector<Vec3>& points) {
+  double lo[3], hi[3], largest = 0;
+  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = points[0][d];
+  for (const Vec3& p : points)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], double(p[d]));
+      hi[d] = std::max(hi[d], double(p[d]));
+      largest = std::max(largest, std::abs(double(p[d])));
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (!(extent > 0)) throw InvalidInput("all points of the cloud coincide");
+  const double centre[3] = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  const auto normalised = [&](const Vec3& p, int d) { return (double(p[d]) - centre[d]) / extent; };
+  // Two passes (mean, then the deviations), so the small eigenvalues carry no cancellation.
+  double mean[3] = {0, 0, 0};
+  for (const Vec3& p : points)
+    for (int d = 0; d < 3; ++d) mean[d] += normalised(p, d);
+  for (double& m : mean) m /= double(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) {
+    const Eigen::Vector3d v(normalised(p, 0) - mean[0], normalised(p, 1) - mean[1],
+                            normalised(p, 2) - mean[2]);
+    covariance += v * v.transpose();
+  }
+  covariance /= double(points.size());
+  // The iterative solver: accurate to 1e-16 of the largest eigenvalue, where the closed
+  // form loses the small ones next to a large one (1e-8 on a line).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance, Eigen::EigenvaluesOnly);
+  const double middle_spread = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]));
+  // Rounding to float moves a coordinate by at most half a unit in the last place, h at
+  // the largest magnitude: the points of an exact line scatter around it with an RMS of
+  // at most h / sqrt(3) across it. Patches of a real surface are wider.
+  const double half_ulp = largest >= 0x1.0p-126 ? std::ldexp(1.0, std::ilogb(largest) - 24)
+                                                : 0x1.0p-150;
+  if (middle_spread <= 0.75 * half_ulp / extent)
+    throw InvalidInput("the points are collinear: a line has no surface to segment");
+}
+
 void check_points(const std::vector<Vec3>& points, int k) {
   if (points.empty()) throw InvalidInput("the point cloud is empty");
   if (points.size() < std::size_t(k) + 1)
     throw InvalidInput("the point cloud has " + std::to_string(points.size()) +
-                       " points; at least k+1 = " + std::to_string(k + 1) + " are needed");
+                       " points; at least k+1 = " + std::to_string(std::size_t(k) + 1) +
+                       " are needed");
   for (std::size_t i = 0; i < points.size(); ++i)
     for (int d = 0; d < 3; ++d)
       if (!std::isfinite(points[i][d]))
         throw InvalidInput("point " + std::to_string(i) + " has a non-finite coordinate");
-
-  // A cloud without two dimensions of spread has no surface: no plane, no normals. The
-  // PCA of the whole cloud decides, with a relative tolerance (so the scale does not).
-  detail::CovarianceAccumulator acc(points[0]);
-  for (const Vec3& p : points) acc.add(p);
-  const detail::PrincipalAxes axes = detail::principal_axes(acc.covariance());
-  if (!(axes.eigenvalue[2] > 0)) throw InvalidInput("all points of the cloud coincide");
-  if (axes.eigenvalue[1] <= detail::kDegenerateEigenvalueRatio * axes.eigenvalue[2])
-    throw InvalidInput("the points are collinear: a line has no surface to segment");
+  check_spread(points);
 }
 
 std::vector<Vec3> checked_input_normals(const std::vector<Vec3>* input_normals,
@@ -69,6 +108,12 @@ std::vector<Vec3> checked_input_normals(const std::vector<Vec3>* input_normals,
 }
 
 }  // namespace
+
+void detail::check_segmentation_input(const std::vector<Vec3>& points,
+                                      const SegmentationParameters& parameters) {
+  check_parameters(parameters);
+  check_points(points, parameters.k);
+}
 
 namespace {
 
@@ -129,8 +174,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   const auto report = [&progress](double fraction, const char* part) {
     if (progress && !progress(fraction, part)) throw Cancelled();
   };
-  check_parameters(parameters);
-  check_points(points, parameters.k);
+  detail::check_segmentation_input(points, parameters);
   FirstOrderSegmentation result;
   // Checked before the expensive part, so a bad call fails at once.
   if (parameters.normals == NormalEstimation::input)
@@ -183,9 +227,12 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
             result.noise_level > parameters.high_noise_threshold) {
           // Very noisy: k neighbours do not average enough of it out; twice as many do
           // (measured at 0.5% noise: mean F1 0.60 with k, 0.85 with 2k).
-          result.normals_neighbors = 2 * parameters.k;
+          // At most all the other points (a cloud of fewer than 2k+1 points).
+          result.normals_neighbors =
+              int(std::min<std::int64_t>(2 * std::int64_t(parameters.k), std::int64_t(n) - 1));
           sorted_normals = estimate_normals(
-              sorted, detail::k_nearest_neighbors_ranked(sorted, 2 * parameters.k, order.data()));
+              sorted,
+              detail::k_nearest_neighbors_ranked(sorted, result.normals_neighbors, order.data()));
         } else {
           result.normals_neighbors = parameters.k;
           sorted_normals = estimate_normals(sorted, k_neighbors);

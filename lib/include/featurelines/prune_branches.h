@@ -7,7 +7,9 @@ namespace featurelines {
 
 /// Depth of the branch that leaves `from` through its neighbour `first`: the number of
 /// edges of the longest simple path from `from` that starts with that edge, without coming
-/// back through `from` (capped at `cap` to bound the work).
+/// back through `from` (capped at `cap` to bound the work). Exact on a tree and whenever
+/// the simple paths up to `cap` edges are few (always for small caps); on a branch with
+/// so many cycles that they are not, a simple path found in linear time (a lower bound).
 /// \throw InvalidInput if (from, first) is not an edge or cap < 1.
 int branch_depth(const FeatureGraph& graph, Index from, Index first, int cap);
 
