@@ -23,7 +23,11 @@ set(FEATURELINES_TESTS
   test_bad_input
   test_readers
   test_reliability
+  test_degenerate
 )
+# Degenerate input must finish in time proportional to its size: a test that hangs fails
+# by this limit (seconds, also under the sanitizers), never by a timed assertion.
+set(FEATURELINES_TEST_TIMEOUT_test_degenerate 120)
 foreach(name IN LISTS FEATURELINES_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     add_executable(${name} ${name}.cpp)
@@ -34,8 +38,13 @@ foreach(name IN LISTS FEATURELINES_TESTS)
       FEATURELINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       FEATURELINES_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
       FEATURELINES_PROGRAM="$<TARGET_FILE:featurelines_cli>")
-    # TIMEOUT: a reader that hangs fails its test instead of stalling the suite.
-    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
+    # TIMEOUT: a reader or a degenerate cloud that hangs fails its test instead of stalling
+    # the suite (300 s unless the test sets its own limit above).
+    set(timeout 300)
+    if(DEFINED FEATURELINES_TEST_TIMEOUT_${name})
+      set(timeout ${FEATURELINES_TEST_TIMEOUT_${name}})
+    endif()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT ${timeout})
   endif()
 endforeach()
 
