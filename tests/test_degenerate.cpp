@@ -144,8 +144,10 @@ TEST_CASE("degenerate: messages for clouds without a surface") {
     const auto cloud = cube_points(15);
     CHECK_THAT(invalid_input_message(cloud, p),
                Catch::Contains("has 15 points; at least k+1 = 16 are needed"));
-    p.segmentation.k = INT_MAX;
-    CHECK_THAT(invalid_input_message(cloud, p), Catch::Contains("k+1 = 2147483648"));
+    p.segmentation.k = 1000;  // the largest k validate() accepts
+    CHECK_THAT(invalid_input_message(cloud, p), Catch::Contains("k+1 = 1001"));
+    p.segmentation.k = INT_MAX;  // out of range: named, and no overflow
+    CHECK_THAT(invalid_input_message(cloud, p), Catch::Contains("--k") && Catch::Contains("2147483647"));
   }
   SECTION("k+1 points are enough, even when the noise asks for 2k neighbours") {
     Parameters p;
@@ -301,9 +303,9 @@ TEST_CASE("degenerate: branch depths with an extreme LONG_BRANCH") {
     CHECK(prune_short_branches(g, 1000000).edges() == g.edges());
     CHECK(prune_short_branches(g, 5).edges() == g.edges());
   }
-  SECTION("the pipeline with LONG_BRANCH 100000, deterministic over thread counts") {
+  SECTION("the pipeline with the largest LONG_BRANCH, deterministic over thread counts") {
     Parameters p;
-    p.graph.long_branch = 100000;
+    p.graph.long_branch = 50;  // the largest validate() accepts; the functions above take any
     p.threads = 1;
     const auto cloud = cube_points(4000);
     const Result one = extract_feature_lines(cloud, p);
