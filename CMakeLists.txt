@@ -38,3 +38,33 @@ endif()
 if(FEATURELINES_BUILD_PLUGIN)
   add_subdirectory(plugin)
 endif()
+
+# ---------------------------------------------------------------------------------------
+# Debian packages (cpack -G DEB in the build folder): "featurelines" with the program and
+# its man page, "featurelines-dev" with the static library, the headers and the CMake
+# package. The MeshLab plugin (GPL, plugin/LICENSE) is installed on its own (component
+# meshlab_plugin) and is in neither package.
+include(GNUInstallDirs)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT program)
+set(CPACK_PACKAGE_NAME featurelines)
+set(CPACK_PACKAGE_VENDOR "featurelines")
+set(CPACK_PACKAGE_CONTACT "featurelines maintainers <featurelines@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_COMPONENTS_ALL program development)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PROGRAM_PACKAGE_NAME featurelines)
+set(CPACK_DEBIAN_PROGRAM_PACKAGE_SHLIBDEPS ON)  # libOpenMeshCore, libgomp, libstdc++
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME featurelines-dev)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+# What find_package(featurelines) finds for a consumer (featurelinesConfig.cmake).
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
+    "libopenmesh-dev, libeigen3-dev, libnanoflann-dev, libgcc-12-dev")
+set(CPACK_COMPONENT_PROGRAM_DESCRIPTION
+    "Command-line program: sharp feature lines of a point cloud as OBJ, PLY or DXF polylines")
+set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
+    "C++17 library on OpenMesh containers, headers and CMake package (find_package(featurelines))")
+include(CPack)

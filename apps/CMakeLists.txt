@@ -1,7 +1,10 @@
 add_executable(featurelines_cli featurelines.cpp)
 set_target_properties(featurelines_cli PROPERTIES OUTPUT_NAME featurelines)
 target_link_libraries(featurelines_cli PRIVATE featurelines)
-install(TARGETS featurelines_cli RUNTIME DESTINATION bin)
+include(GNUInstallDirs)
+install(TARGETS featurelines_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT program)
+install(FILES "${PROJECT_SOURCE_DIR}/docs/featurelines.1"
+        DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT program)
 
 # The tool that makes the bundled samples in samples/ from the project's own shapes.
 add_executable(make_samples make_samples.cpp)

@@ -2,7 +2,10 @@
 // The program only parses flags, reads, calls the library and writes: no algorithm here.
 #include "featurelines/errors.h"
 #include "featurelines/io.h"
+#include "featurelines/output_files.h"
 #include "featurelines/pipeline.h"
+#include "featurelines/report_json.h"
+#include "featurelines/write_lines.h"
 
 #include <unistd.h>
 
@@ -12,7 +15,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -43,8 +48,12 @@ std::string usage() {
              "       (\"x y z\" or \"x y z nx ny nz\" per line, '#' comments).\n"
              "\n"
              "output:\n"
-             "  -o, --output FILE          the feature lines as OBJ (v and l lines)\n"
+             "  -o, --output FILE          the feature lines, in the format of the extension:\n"
+             "                             .obj (one l per polyline), .ply (vertex and edge\n"
+             "                             elements), .dxf (3D polylines); - = standard output\n"
+             "  --output-format obj|ply|dxf  the format of -o whatever its name (obj for -)\n"
              "  --report                   print the paper's Table 1 (graph sizes) and Table 2 (times)\n"
+             "  --report-json FILE         the tables, the parameters used and counts as JSON\n"
              "  --segments-ply FILE        the points coloured by segment (binary PLY): smooth\n"
              "                             (large) segments in random colours, small ones black\n"
              "step 1, segmentation:\n"
@@ -140,6 +149,8 @@ struct Options {
   std::string input;
   std::string output;
   std::string segments_ply;
+  std::string report_json;
+  std::string output_format;
   bool report = false;
   bool help = false;
   Parameters parameters;
@@ -214,7 +225,7 @@ Options parse(int argc, char** argv) {
       continue;
     }
     static const char* const value_flags[] = {
-        "-o", "--output", "--segments-ply", "--k", "--alpha", "--beta", "--normals", "--noise-threshold", "--high-noise-threshold", "--seed",
+        "-o", "--output", "--segments-ply", "--report-json", "--output-format", "--k", "--alpha", "--beta", "--normals", "--noise-threshold", "--high-noise-threshold", "--seed",
         "--large-segment-size", "--large-neighbor-depth", "--long-branch", "--min-component",
         "--mst-weights", "--max-new-edge-factor", "--gap-closing-factor", "--min-crease-angle",
         "--threads"};
@@ -228,6 +239,12 @@ Options parse(int argc, char** argv) {
       o.output = value;
     } else if (arg == "--segments-ply") {
       o.segments_ply = value;
+    } else if (arg == "--report-json") {
+      o.report_json = value;
+    } else if (arg == "--output-format") {
+      if (value != "obj" && value != "ply" && value != "dxf")
+        throw UsageError{"--output-format expects obj, ply or dxf, got '" + value + "'"};
+      o.output_format = value;
     } else if (arg == "--k") {
       seg.k = static_cast<int>(parse_integer(arg, value, 0, int_max));
     } else if (arg == "--alpha") {
@@ -279,8 +296,9 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.input.empty()) throw UsageError{"no input file"};
-  if (o.output.empty() && !o.report && o.segments_ply.empty())
-    throw UsageError{"nothing to do: give -o FILE, --report or --segments-ply FILE"};
+  if (o.output.empty() && !o.report && o.segments_ply.empty() && o.report_json.empty())
+    throw UsageError{
+        "nothing to do: give -o FILE, --report, --report-json FILE or --segments-ply FILE"};
   return o;
 }
 
@@ -296,7 +314,43 @@ featurelines::Rgb segment_color(featurelines::Index segment) {
           static_cast<std::uint8_t>(80 + ((z >> 16) & 0xff) % 176)};
 }
 
+// Writes `bytes` to the temporary file of an output; messages name the user's file.
+void write_output(const std::string& temporary, const std::string& target,
+                  const std::string& bytes) {
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  if (!out) throw featurelines::IoError("cannot open '" + target + "' for writing.");
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw featurelines::IoError("error while writing '" + target + "' (disk full?).");
+}
+
+/// Writes to standard output; a failed write (a closed pipe, a full disk, /dev/full) is an
+/// error like any other, not a silent success.
+void write_stdout(const std::string& bytes) {
+  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size())
+    throw featurelines::IoError("cannot write to standard output.");
+}
+
 int run(const Options& o) {
+  // The outputs are checked and created (as temporary files beside their targets) before
+  // the run, so a bad path fails at once; they are renamed into place only once everything,
+  // standard output included, has been written. On any error none of them is left.
+  const int to_stdout = (o.output == "-") + (o.report_json == "-") + (o.segments_ply == "-");
+  if (to_stdout > 1)
+    throw featurelines::InvalidInput(
+        "only one of -o, --report-json and --segments-ply can be '-' (standard output).");
+  const featurelines::LineFormat format =
+      !o.output_format.empty() ? featurelines::line_format_from_name(o.output_format)
+      : o.output == "-" || o.output.empty() ? featurelines::LineFormat::obj
+                                            : featurelines::line_format_of_path(o.output);
+  featurelines::OutputFiles files({o.input});
+  auto add = [&files](const std::string& target, const char* what) {
+    return target.empty() || target == "-" ? target : files.add(target, what);
+  };
+  const std::string lines_file = add(o.output, "the lines (-o)");
+  const std::string segments_file = add(o.segments_ply, "the segments (--segments-ply)");
+  const std::string json_file = add(o.report_json, "the report (--report-json)");
+
   const featurelines::PointCloud cloud = featurelines::read_point_cloud(o.input);
   if (o.parameters.segmentation.normals == featurelines::NormalEstimation::input &&
       cloud.normals.empty())
@@ -315,7 +369,15 @@ int run(const Options& o) {
       cloud.points, o.parameters, progress, cloud.normals.empty() ? nullptr : &cloud.normals);
   if (show_progress) std::fprintf(stderr, "\r%-47s\r", "");
 
-  if (!o.output.empty()) featurelines::write_lines_obj(o.output, result.lines);
+  std::string data_for_stdout;  // at most one output goes to standard output
+  if (!o.output.empty()) {
+    std::ostringstream bytes;
+    featurelines::write_lines(bytes, result.lines, format);
+    if (o.output == "-")
+      data_for_stdout = bytes.str();
+    else
+      write_output(lines_file, o.output, bytes.str());
+  }
   if (!o.segments_ply.empty()) {
     std::vector<featurelines::Rgb> colors(cloud.points.size());
     for (std::size_t i = 0; i < colors.size(); ++i) {
@@ -324,16 +386,41 @@ int run(const Options& o) {
                       ? segment_color(s)
                       : featurelines::Rgb{0, 0, 0};
     }
-    featurelines::write_colored_point_cloud_ply(o.segments_ply, cloud.points, colors);
+    // Standard output as a file: the PLY writer takes a path (nothing else is on stdout).
+    featurelines::write_colored_point_cloud_ply(
+        o.segments_ply == "-" ? "/dev/stdout" : segments_file, cloud.points, colors);
+  }
+  if (!o.report_json.empty()) {
+    const std::string json = featurelines::report_json(result, o.parameters, o.input);
+    if (o.report_json == "-")
+      data_for_stdout = json;
+    else
+      write_output(json_file, o.report_json, json);
   }
 
-  std::printf("%zu points, %zu segments (%zu small): %zu line vertices, %zu line edges%s%s\n",
-              result.report.point_count, result.report.segment_count,
-              result.report.small_segment_count, result.lines.n_vertices(),
-              result.lines.n_edges(), o.output.empty() ? "" : " -> ", o.output.c_str());
+  // The summary and the tables are for the user: on standard output, unless it carries data.
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%zu points, %zu segments (%zu small): %zu line vertices, %zu line edges",
+                result.report.point_count, result.report.segment_count,
+                result.report.small_segment_count, result.lines.n_vertices(),
+                result.lines.n_edges());
+  text = line;
+  if (!o.output.empty()) text += " -> " + (o.output == "-" ? "standard output" : o.output);
+  text += '\n';
   if (o.report)
-    std::printf("\n%s\n%s", featurelines::format_table1(result.report).c_str(),
-                featurelines::format_table2(result.report).c_str());
+    text += "\n" + featurelines::format_table1(result.report) + "\n" +
+            featurelines::format_table2(result.report);
+  if (to_stdout) {
+    std::fputs(text.c_str(), stderr);
+    write_stdout(data_for_stdout);
+  } else {
+    write_stdout(text);
+  }
+  if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw featurelines::IoError("cannot write to standard output.");
+  files.commit();
   return 0;
 }
 

@@ -18,16 +18,33 @@ add_library(featurelines
   src/pipeline.cpp
   src/report.cpp
   src/polylines.cpp
+  src/face_loops.cpp
   src/io.cpp
+  src/write_lines.cpp
+  src/output_files.cpp
+  src/report_json.cpp
 )
 add_library(featurelines::featurelines ALIAS featurelines)
+# featurelines/version.h is generated from version.h.in into the build tree.
+configure_file(include/featurelines/version.h.in
+               "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h" @ONLY)
+include(GNUInstallDirs)
 target_include_directories(featurelines PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(featurelines
   PUBLIC OpenMeshCore
   PRIVATE Eigen3::Eigen nanoflann::nanoflann OpenMP::OpenMP_CXX)
 target_compile_options(featurelines PRIVATE -Wall -Wextra)
+# OpenMesh, Eigen and nanoflann are already system headers (/usr/include, -isystem), yet
+# GCC 12 reports -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec2f>::push_back
+# (Property.hh:120) where its virtual functions are instantiated after inlining. That code
+# is OpenMesh's, not ours: silence that one warning in the translation units that emit it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/io.cpp src/tools/sampling.cpp
+    PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 
 # Support for tests and benchmarks: shapes, surface sampling, scoring. Not the algorithm.
 add_library(featurelines_tools
@@ -38,10 +55,25 @@ add_library(featurelines_tools
 target_link_libraries(featurelines_tools PUBLIC featurelines PRIVATE Eigen3::Eigen nanoflann::nanoflann)
 target_compile_options(featurelines_tools PRIVATE -Wall -Wextra)
 
-include(GNUInstallDirs)
+# The installed package: the library, its public headers (not the tools), and a CMake
+# package so that find_package(featurelines 0.1 REQUIRED) gives featurelines::featurelines.
+include(CMakePackageConfigHelpers)
+set(FEATURELINES_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/featurelines")
 install(TARGETS featurelines EXPORT featurelinesTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(DIRECTORY include/featurelines DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        PATTERN tools EXCLUDE)
+        COMPONENT development
+        PATTERN tools EXCLUDE
+        PATTERN "*.in" EXCLUDE)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featurelines COMPONENT development)
 install(EXPORT featurelinesTargets NAMESPACE featurelines::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/featurelines)
+        DESTINATION ${FEATURELINES_CMAKE_DIR} COMPONENT development)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/featurelinesConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfig.cmake"
+  INSTALL_DESTINATION ${FEATURELINES_CMAKE_DIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfigVersion.cmake"
+        DESTINATION ${FEATURELINES_CMAKE_DIR} COMPONENT development)

@@ -20,6 +20,9 @@ set(FEATURELINES_TESTS
   test_tools
   test_end_to_end
   test_bad_input
+  test_write_lines
+  test_face_loops
+  test_outputs
 )
 foreach(name IN LISTS FEATURELINES_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
@@ -32,3 +35,13 @@ foreach(name IN LISTS FEATURELINES_TESTS)
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()
 endforeach()
+
+# The installed package as a library user sees it (issue 13): cmake --install into a
+# temporary prefix, then a separate project with find_package(featurelines 0.1 REQUIRED)
+# linking featurelines::featurelines alone.
+add_test(NAME package.install_and_find_package
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
+          -DBUILD_TYPE=$<IF:$<CONFIG:>,${CMAKE_BUILD_TYPE},$<CONFIG>>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set_tests_properties(package.install_and_find_package PROPERTIES TIMEOUT 300)

@@ -227,7 +227,7 @@ TEST_CASE("io: missing, unknown and broken files are I/O errors naming the file"
   }
 }
 
-TEST_CASE("io: the obj writer's exact text for a tiny mesh") {
+TEST_CASE("io: the obj writer's exact text for a tiny mesh: one l per polyline") {
   TempDir dir("test_io");
   LineMesh lines;
   const auto v0 = lines.add_vertex(Vec3(0, 0, 0));
@@ -242,9 +242,7 @@ TEST_CASE("io: the obj writer's exact text for a tiny mesh") {
         "v 0 0 0\n"
         "v 1.5 -2 0.100000001\n"
         "v 1.00000001e-10 300000000 -0\n"
-        "l 1 2\n"
-        "l 2 3\n"
-        "l 3 1\n");
+        "l 1 2 3 1\n");
   SECTION("same lines, same bytes") {
     write_lines_obj(dir.file("again.obj"), lines);
     CHECK(read_bytes(dir.file("again.obj")) == read_bytes(path));

@@ -1,4 +1,5 @@
-// Point-cloud input (OpenMesh formats and plain text) and output of lines and points.
+// Point-cloud input (OpenMesh formats and plain text) and output of points (the lines are
+// written by write_lines.cpp).
 #include "featurelines/io.h"
 
 #include "featurelines/errors.h"
@@ -278,15 +279,6 @@ PointCloud read_with_openmesh(const std::string& path, const std::string& ext) {
   return cloud;
 }
 
-// Shortest text that reads back as the same float: 9 significant digits, as "%.9g" but
-// independent of the locale.
-void append_float(std::string& out, float value) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), value,
-                               std::chars_format::general, 9);
-  out.append(buffer, r.ptr);
-}
-
 void write_file(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw IoError("cannot open '" + path + "' for writing.");
@@ -339,34 +331,6 @@ PointCloud read_point_cloud(const std::string& path) {
   if (ext == "ply" || ext == "off" || ext == "obj") return read_with_openmesh(path, ext);
   throw IoError("cannot read '" + path + "': unknown file type '" + ext +
                 "' (expected .ply, .off, .obj, .xyz or .txt).");
-}
-
-void write_lines_obj(const std::string& path, const LineMesh& lines) {
-  std::string out;
-  out.reserve(40 * lines.n_vertices() + 16 * lines.n_edges());
-  // Numbered in iteration order, which skips deleted vertices if garbage was not collected.
-  std::vector<std::size_t> number(lines.n_vertices(), 0);
-  std::size_t next = 0;
-  for (auto v : lines.vertices()) {
-    number[static_cast<std::size_t>(v.idx())] = ++next;
-    const Vec3& p = lines.point(v);
-    out += "v ";
-    append_float(out, p[0]);
-    out += ' ';
-    append_float(out, p[1]);
-    out += ' ';
-    append_float(out, p[2]);
-    out += '\n';
-  }
-  for (auto e : lines.edges()) {
-    const auto h = lines.halfedge_handle(e, 0);
-    out += "l ";
-    out += std::to_string(number[static_cast<std::size_t>(lines.from_vertex_handle(h).idx())]);
-    out += ' ';
-    out += std::to_string(number[static_cast<std::size_t>(lines.to_vertex_handle(h).idx())]);
-    out += '\n';
-  }
-  write_file(path, out);
 }
 
 void write_point_cloud_ply(const std::string& path, const std::vector<Vec3>& points,

@@ -71,10 +71,13 @@ class StepClock {
 LineMesh to_line_mesh(const FeatureGraph& g_clean, const std::vector<Vec3>& positions,
                       std::size_t segment_count, std::vector<Index>* line_vertex_segment) {
   LineMesh lines;
+  auto segment = OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, int>(lines,
+                                                                          kLineSegmentProperty);
   std::vector<LineMesh::VertexHandle> handle(g_clean.slot_count());
   for (Index v : g_clean.vertices()) {
     handle[v] = lines.add_vertex(positions[v]);
     line_vertex_segment->push_back(v < segment_count ? v : kNoSegment);
+    segment[handle[v]] = v < segment_count ? static_cast<int>(v) : -1;
   }
   for (const Edge& e : g_clean.edges()) lines.new_edge(handle[e.first], handle[e.second]);
   return lines;
@@ -116,9 +119,10 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
 
   // The small/large threshold is that of the segmentation itself: peeling adds many
   // one-point segments, which must not lower the mean size the paper's heuristic takes.
+  // (With exact normals the mean is a face's size: automatic_large_segment_size caps it.)
   const int large_segment_size = gp.large_segment_size != 0
                                      ? gp.large_segment_size
-                                     : int(mean_segment_size(step1.segmentation));
+                                     : int(automatic_large_segment_size(step1.segmentation));
   if (parameters.segmentation.peel_crease_boundaries) {
     BoundaryPeelingParameters peeling;
     peeling.large_segment_size = Index(large_segment_size);

@@ -57,6 +57,19 @@ Index mean_segment_size(const Segmentation& segmentation) {
   return static_cast<Index>((n + segments - 1) / segments);
 }
 
+Index automatic_large_segment_size(const Segmentation& segmentation) {
+  const Index mean = mean_segment_size(segmentation);
+  std::vector<Index> sizes = segmentation.segment_size;
+  std::sort(sizes.begin(), sizes.end());
+  const std::size_t half = segmentation.segment_of_point.size() / 2;
+  std::size_t covered = 0;
+  for (Index size : sizes) {
+    covered += size;
+    if (covered > half) return std::max<Index>(1, std::min<Index>(mean, size / 2));
+  }
+  return mean;
+}
+
 SegmentGraph build_segment_graph(const std::vector<Vec3>& points, const IndexLists& one_rings,
                                  const Segmentation& segmentation, int large_segment_size) {
   check_segment_graph_input(points, one_rings, segmentation, large_segment_size);

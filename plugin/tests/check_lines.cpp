@@ -21,6 +21,7 @@
 #include <featurelines/tools/evaluation.h>
 #include <featurelines/tools/sampling.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -82,7 +83,8 @@ featurelines::LineMesh to_line_mesh(const ObjLines& obj) {
 }
 
 // Same vertices in the same order (up to the print precision of the two writers) and the
-// same edges in the same order, each as an unordered pair.
+// same set of edges, each as an unordered pair (the program writes one "l" per polyline,
+// MeshLab one per edge, so the order differs).
 bool same_lines(const ObjLines& a, const ObjLines& b, std::string& why) {
   if (a.vertices.size() != b.vertices.size()) {
     why = "vertex counts differ: " + std::to_string(a.vertices.size()) + " vs " +
@@ -105,10 +107,16 @@ bool same_lines(const ObjLines& a, const ObjLines& b, std::string& why) {
           std::to_string(b.edges.size());
     return false;
   }
-  for (std::size_t i = 0; i < a.edges.size(); ++i) {
-    auto e = a.edges[i], f = b.edges[i];
-    if (e.first > e.second) std::swap(e.first, e.second);
-    if (f.first > f.second) std::swap(f.first, f.second);
+  auto sorted_edges = [](std::vector<std::pair<long, long>> edges) {
+    for (auto& e : edges)
+      if (e.first > e.second) std::swap(e.first, e.second);
+    std::sort(edges.begin(), edges.end());
+    return edges;
+  };
+  const auto ea = sorted_edges({a.edges.begin(), a.edges.end()});
+  const auto eb = sorted_edges({b.edges.begin(), b.edges.end()});
+  for (std::size_t i = 0; i < ea.size(); ++i) {
+    const auto e = ea[i], f = eb[i];
     if (e != f) {
       why = "edge " + std::to_string(i + 1) + " differs: " + std::to_string(e.first + 1) + "-" +
             std::to_string(e.second + 1) + " vs " + std::to_string(f.first + 1) + "-" +

@@ -134,7 +134,34 @@ def case_sample(a):
     print("$ " + " ".join(cmd), flush=True)
     checked = subprocess.run(cmd, cwd=a.work, timeout=600)
     check(checked.returncode == 0, "the lines meet the geometric checks and equal the CLI's")
+
+    # The README's MeshLab facts: the program's PLY (vertex and edge elements) opens in
+    # MeshLab with every edge; MeshLab saves edges as DXF but reports a failure.
+    edges = count_obj_edges(out)
+    cli_ply = os.path.join(a.work, "cli_lines.ply")
+    from_ply = os.path.join(a.work, "from_cli_ply.obj")
+    subprocess.run([a.cli, a.cloud, "-o", cli_ply], cwd=a.work, timeout=600,
+                   stdout=subprocess.DEVNULL)
+    status, log = meshlabserver(a.prefix, ["-i", cli_ply, "-o", from_ply], a.work, "ply.log")
+    check(status == 0 and os.path.exists(from_ply) and count_obj_edges(from_ply) == edges,
+          "MeshLab opens the program's PLY lines with all %d edges (got %d)"
+          % (edges, count_obj_edges(from_ply) if os.path.exists(from_ply) else -1))
+    dxf = os.path.join(a.work, "meshlab_lines.dxf")
+    status, log = meshlabserver(a.prefix, ["-i", out, "-o", dxf], a.work, "dxf.log")
+    check("Failed saving" in log and os.path.exists(dxf)
+          and open(dxf).read().count("\nLINE\n") == edges,
+          "MeshLab writes the %d edges as DXF LINEs yet says 'Failed saving' (README)" % edges)
     return finish()
+
+
+def count_obj_edges(path):
+    """Edges of an OBJ's l records ("l a b c" is two edges)."""
+    count = 0
+    with open(path) as f:
+        for line in f:
+            if line.startswith("l "):
+                count += len(line.split()) - 2
+    return count
 
 
 def write_ascii_ply(path, points):

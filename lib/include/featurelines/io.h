@@ -23,7 +23,8 @@ struct PointCloud {
 PointCloud read_point_cloud(const std::string& path);
 
 /// Writes the lines as OBJ: "v x y z" lines (9 significant digits, so floats read back
-/// exactly), then one "l i j" line (1-based) per edge, in OpenMesh's order.
+/// exactly), then one "l i j k ..." line (1-based) per polyline of polylines(); the same as
+/// write_lines(path, lines, LineFormat::obj) (write_lines.h, which has PLY and DXF too).
 /// \throw IoError if the file cannot be written.
 void write_lines_obj(const std::string& path, const LineMesh& lines);
 

@@ -61,9 +61,17 @@ std::string format_table2(const Report& report);
 /// The segment id of a line vertex that represents no segment.
 constexpr Index kNoSegment = ~Index(0);
 
+/// Named vertex properties of Result::lines (OpenMesh::getProperty<VertexHandle, T>):
+/// the segment a line vertex represents (int; -1 for a corner made by close_gaps).
+inline constexpr const char* kLineSegmentProperty = "v:segment";
+/// The crease angle at a line vertex (float, degrees between the normals of the smooth
+/// patches on its two sides), where the pipeline measures it.
+inline constexpr const char* kLineCreaseAngleProperty = "v:crease_angle";
+
 /// The result of a run.
 struct Result {
-  /// The feature lines: representative points of the segments on the lines, and edges.
+  /// The feature lines: representative points of the segments on the lines, and edges;
+  /// per-vertex data as named properties (kLineSegmentProperty, ...).
   LineMesh lines;
   /// Segment id of each vertex of `lines`; kNoSegment for a corner made by close_gaps.
   std::vector<Index> line_vertex_segment;
@@ -93,5 +101,16 @@ void store_point_results(PointCloudMesh& cloud, const Result& result);
 /// Decomposes the lines into polylines: maximal chains between vertices whose degree is not
 /// 2. A closed loop is returned with its first vertex repeated at the end. Deterministic.
 std::vector<std::vector<Index>> polylines(const LineMesh& lines);
+
+/// The face loops of the lines: the closed cycles that bound a surface patch, e.g. the six
+/// squares of a cube's twelve creases. Found by tracing the faces of the line graph embedded
+/// on the part's surface: at each junction the lines are ordered around the junction's
+/// normal (estimated from its lines, oriented consistently from junction to junction), and
+/// a face turns from each line to the next one in that order. Open ends and bridges bound
+/// no patch and are left out; a cycle traced twice (a lone loop, seen from both sides) is
+/// returned once. Each loop repeats its first vertex at the end, as in polylines().
+/// Deterministic. Parts that are not close to a sphere topologically (a torus, a scan with
+/// one side missing) may give a loop around a hole or none for a patch bounded by two loops.
+std::vector<std::vector<Index>> face_loops(const LineMesh& lines);
 
 }  // namespace featurelines

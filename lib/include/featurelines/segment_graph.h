@@ -27,6 +27,15 @@ struct SegmentGraph {
 /// size is at least n / segments, i.e. (sizes being integers) at least ceil(n / segments).
 Index mean_segment_size(const Segmentation& segmentation);
 
+/// The threshold used when none is given: the paper's mean segment size, but at most half
+/// the point-weighted median segment size (the size of the segment that holds the median
+/// point, points ordered by the size of their segment). The mean assumes many small
+/// segments along the creases; with exact normals (a CAD model's) region growing makes one
+/// segment per face and nothing else, the mean is then a typical face's size, and every
+/// face below it would count as small (no line at all). Where small segments are many,
+/// the mean is far below that median and the paper's rule is unchanged.
+Index automatic_large_segment_size(const Segmentation& segmentation);
+
 /// Builds G_all. `large_segment_size` 0 selects the paper's heuristic (mean segment size:
 /// large when size >= n/segments, recorded as the integer threshold ceil(n/segments)).
 /// \throw InvalidInput on an empty cloud, arrays of different lengths, labels or 1-ring

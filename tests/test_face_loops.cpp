@@ -1,0 +1,256 @@
+// Face loops: the closed cycles of the line graph that bound the part's surface patches, on
+// exact line graphs of a cube and a stepped block and on the lines the pipeline finds; and
+// the per-vertex data published on the line mesh.
+#include "featurelines/pipeline.h"
+#include "featurelines/segment_graph.h"
+#include "featurelines/tools/sampling.h"
+#include "featurelines/tools/shapes.h"
+
+#include <catch2/catch.hpp>
+
+#include <OpenMesh/Core/Utils/PropertyManager.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <vector>
+
+using namespace featurelines;
+
+namespace {
+
+/// The line mesh of a polyhedron's edges, each edge cut into `pieces` (so the loops run
+/// through degree-2 vertices too). Corners are shared.
+LineMesh polyhedron_lines(const std::vector<Vec3>& corners, const std::vector<Edge>& edges,
+                          int pieces) {
+  LineMesh mesh;
+  std::vector<LineMesh::VertexHandle> corner;
+  for (const Vec3& p : corners) corner.push_back(mesh.add_vertex(p));
+  for (const Edge& e : edges) {
+    auto previous = corner[e.first];
+    for (int i = 1; i <= pieces; ++i) {
+      const auto next =
+          i == pieces ? corner[e.second]
+                      : mesh.add_vertex(corners[e.first] +
+                                        (corners[e.second] - corners[e.first]) * (float(i) / pieces));
+      mesh.new_edge(previous, next);
+      previous = next;
+    }
+  }
+  return mesh;
+}
+
+LineMesh cube_lines(int pieces) {
+  std::vector<Vec3> c;
+  for (int i = 0; i < 8; ++i) c.emplace_back(i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f);
+  std::vector<Edge> e;
+  for (Index i = 0; i < 8; ++i)
+    for (Index bit : {1u, 2u, 4u})
+      if (!(i & bit)) e.push_back({i, i | bit});
+  return polyhedron_lines(c, e, pieces);
+}
+
+/// The L-shaped prism of tools::make_stepped_block: 12 corners, 18 edges, 8 faces.
+LineMesh stepped_block_lines(int pieces) {
+  const float profile[6][2] = {{-0.6f, -0.4f}, {0.6f, -0.4f}, {0.6f, 0}, {0, 0}, {0, 0.4f}, {-0.6f, 0.4f}};
+  std::vector<Vec3> c;
+  for (float z : {-0.35f, 0.35f})
+    for (const auto& p : profile) c.emplace_back(p[0], p[1], z);
+  std::vector<Edge> e;
+  for (Index i = 0; i < 6; ++i) {
+    e.push_back({i, (i + 1) % 6});
+    e.push_back({6 + i, 6 + (i + 1) % 6});
+    e.push_back({i, 6 + i});
+  }
+  return polyhedron_lines(c, e, pieces);
+}
+
+Vec3 point(const LineMesh& mesh, Index v) {
+  return mesh.point(LineMesh::VertexHandle(static_cast<int>(v)));
+}
+
+/// The normal of the best plane through a loop is one axis, and every vertex is on that
+/// plane: returns the axis (0, 1, 2) and the plane's coordinate, or axis -1 if not planar.
+std::pair<int, float> axis_plane(const LineMesh& mesh, const std::vector<Index>& loop,
+                                 float tolerance) {
+  for (int axis = 0; axis < 3; ++axis) {
+    float lo = 1e30f, hi = -1e30f;
+    for (Index v : loop) {
+      lo = std::min(lo, point(mesh, v)[axis]);
+      hi = std::max(hi, point(mesh, v)[axis]);
+    }
+    if (hi - lo <= tolerance) return {axis, 0.5f * (lo + hi)};
+  }
+  return {-1, 0};
+}
+
+/// Every edge of the loops, counted.
+std::map<Edge, int> edge_uses(const std::vector<std::vector<Index>>& loops) {
+  std::map<Edge, int> uses;
+  for (const auto& loop : loops)
+    for (std::size_t i = 1; i < loop.size(); ++i)
+      ++uses[{std::min(loop[i - 1], loop[i]), std::max(loop[i - 1], loop[i])}];
+  return uses;
+}
+
+std::vector<Vec3> cube_cloud_with_normals(std::vector<Vec3>& normals) {
+  const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 12000, 3);
+  normals.clear();
+  for (const Vec3& p : points) {
+    int axis = 0;
+    for (int d = 1; d < 3; ++d)
+      if (std::abs(p[d]) > std::abs(p[axis])) axis = d;
+    Vec3 n(0, 0, 0);
+    n[axis] = p[axis] > 0 ? 1.0f : -1.0f;
+    normals.push_back(n);
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("face loops: the six squares of a cube's twelve edges") {
+  const LineMesh mesh = cube_lines(4);
+  const auto loops = face_loops(mesh);
+  REQUIRE(loops.size() == 6);
+  std::set<std::pair<int, float>> faces;
+  for (const auto& loop : loops) {
+    CHECK(loop.size() == 17);  // 4 edges of 4 pieces, first vertex repeated
+    CHECK(loop.front() == loop.back());
+    const auto plane = axis_plane(mesh, loop, 1e-6f);
+    CHECK(plane.first >= 0);
+    CHECK(std::abs(std::abs(plane.second) - 0.5f) < 1e-6f);
+    faces.insert(plane);
+  }
+  CHECK(faces.size() == 6);  // each face once
+  // Every edge bounds exactly two faces.
+  const auto uses = edge_uses(loops);
+  CHECK(uses.size() == mesh.n_edges());
+  for (const auto& [edge, count] : uses) CHECK(count == 2);
+}
+
+TEST_CASE("face loops: the eight faces of a stepped block, concave crease included") {
+  const LineMesh mesh = stepped_block_lines(3);
+  const auto loops = face_loops(mesh);
+  REQUIRE(loops.size() == 8);
+  std::size_t l_shaped = 0;
+  for (const auto& loop : loops) {
+    CHECK(axis_plane(mesh, loop, 1e-6f).first >= 0);
+    if (loop.size() == 6 * 3 + 1) ++l_shaped;  // the two L-shaped ends, 6 edges each
+  }
+  CHECK(l_shaped == 2);
+  const auto uses = edge_uses(loops);
+  CHECK(uses.size() == mesh.n_edges());
+  for (const auto& [edge, count] : uses) CHECK(count == 2);
+}
+
+TEST_CASE("face loops: open ends, bridges and lone loops") {
+  SECTION("a lone loop is one face loop; a tail on it is left out") {
+    LineMesh mesh;
+    std::vector<LineMesh::VertexHandle> v;
+    for (Vec3 p : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(2, 2, 0)})
+      v.push_back(mesh.add_vertex(p));
+    for (auto [a, b] : std::vector<Edge>{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {2, 4}})
+      mesh.new_edge(v[a], v[b]);
+    const auto loops = face_loops(mesh);
+    REQUIRE(loops.size() == 1);
+    CHECK(loops[0].size() == 5);
+    CHECK(std::find(loops[0].begin(), loops[0].end(), Index(4)) == loops[0].end());
+  }
+  SECTION("two squares joined by a bridge: two loops, the bridge in none") {
+    LineMesh mesh;
+    std::vector<LineMesh::VertexHandle> v;
+    for (int s = 0; s < 2; ++s)
+      for (Vec3 p : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)})
+        v.push_back(mesh.add_vertex(p + Vec3(3.0f * s, 0, 0)));
+    for (auto [a, b] : std::vector<Edge>{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {1, 4}})
+      mesh.new_edge(v[a], v[b]);
+    const auto loops = face_loops(mesh);
+    CHECK(loops.size() == 2);
+    CHECK(edge_uses(loops).count({1, 4}) == 0);
+  }
+  SECTION("chains without cycles, and no lines") {
+    LineMesh mesh;
+    auto a = mesh.add_vertex(Vec3(0, 0, 0)), b = mesh.add_vertex(Vec3(1, 0, 0)),
+         c = mesh.add_vertex(Vec3(2, 0, 0));
+    mesh.new_edge(a, b);
+    mesh.new_edge(b, c);
+    CHECK(face_loops(mesh).empty());
+    CHECK(face_loops(LineMesh()).empty());
+  }
+}
+
+TEST_CASE("face loops: the lines found on a sampled cube bound its six faces") {
+  const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 8000, 7);
+  const Result result = extract_feature_lines(points, {});
+  const auto loops = face_loops(result.lines);
+  // The six faces, each by one loop on its plane (small extra loops where the lines have a
+  // small cycle are allowed, but no loop crosses from one face to another).
+  std::set<std::pair<int, int>> faces;
+  for (const auto& loop : loops) {
+    const auto plane = axis_plane(result.lines, loop, 0.03f);
+    REQUIRE(plane.first >= 0);
+    if (loop.size() > 20) faces.insert({plane.first, plane.second > 0 ? 1 : -1});
+  }
+  CHECK(faces.size() == 6);
+  CHECK(face_loops(result.lines) == loops);  // deterministic
+}
+
+TEST_CASE("line mesh: the segment of each vertex as a named OpenMesh property") {
+  const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 8000, 7);
+  const Result result = extract_feature_lines(points, {});
+  REQUIRE(result.lines.n_vertices() > 0);
+  REQUIRE(OpenMesh::hasProperty<OpenMesh::VertexHandle, int>(result.lines, kLineSegmentProperty));
+  auto segment = OpenMesh::getProperty<OpenMesh::VertexHandle, int>(
+      const_cast<LineMesh&>(result.lines), kLineSegmentProperty);
+  for (auto v : result.lines.vertices()) {
+    const Index s = result.line_vertex_segment[v.idx()];
+    CHECK(segment[v] == (s == kNoSegment ? -1 : static_cast<int>(s)));
+  }
+}
+
+TEST_CASE("exact input normals: a cube gives its lines (the size threshold is capped)") {
+  std::vector<Vec3> normals;
+  const std::vector<Vec3> points = cube_cloud_with_normals(normals);
+  Parameters parameters;
+  parameters.segmentation.normals = NormalEstimation::input;
+  const Result result = extract_feature_lines(points, parameters, {}, &normals);
+  // Exact normals: region growing makes one segment per face; the paper's mean size would
+  // make the faces below it small and give no line at all.
+  CHECK(result.report.large_segment_size < 12000 / 6 * 9 / 10);  // below every face's size
+  REQUIRE(result.lines.n_edges() > 0);
+  // Every line vertex lies near a cube edge (two coordinates at +-0.5), and every one of the
+  // 12 edges is reached.
+  std::set<std::pair<int, int>> edges_reached;  // (free axis, signs of the two others)
+  for (auto v : result.lines.vertices()) {
+    const Vec3 p = result.lines.point(v);
+    int on_faces = 0, free_axis = 0, signs = 0;
+    for (int d = 0; d < 3; ++d) {
+      if (std::abs(std::abs(p[d]) - 0.5f) < 0.05f) {  // 2 point spacings
+        ++on_faces;
+        signs = 2 * signs + (p[d] > 0 ? 1 : 0);
+      } else {
+        free_axis = d;
+      }
+    }
+    if (on_faces < 2) UNSCOPED_INFO("off the edges: " << p);
+    CHECK(on_faces >= 2);
+    if (on_faces == 2) edges_reached.insert({free_axis, signs});
+  }
+  CHECK(edges_reached.size() == 12);
+  CHECK(face_loops(result.lines).size() >= 6);
+}
+
+TEST_CASE("automatic large segment size: the paper's mean, capped where there is no small segment") {
+  Segmentation many_small;  // 2 faces of 1000 and 100 segments of 2: mean 12
+  many_small.segment_size = {1000, 1000};
+  many_small.segment_size.resize(102, 2);
+  many_small.segment_of_point.resize(2200);
+  CHECK(automatic_large_segment_size(many_small) == mean_segment_size(many_small));
+  Segmentation faces_only;  // 6 faces of about 1000: the mean would make half of them small
+  faces_only.segment_size = {990, 1000, 1005, 1010, 995, 1000};
+  faces_only.segment_of_point.resize(6000);
+  CHECK(mean_segment_size(faces_only) == 1000);
+  CHECK(automatic_large_segment_size(faces_only) <= 990);  // every face is large
+}
