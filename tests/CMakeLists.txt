@@ -45,3 +45,14 @@ add_test(NAME package.install_and_find_package
           -DBUILD_TYPE=$<IF:$<CONFIG:>,${CMAKE_BUILD_TYPE},$<CONFIG>>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_find_package PROPERTIES TIMEOUT 300)
+
+# cpack -G DEB makes the two Debian packages, with the program, its man page and the
+# library's CMake package in them (into a scratch folder; nothing is installed).
+find_program(FEATURELINES_DPKG_DEB dpkg-deb)
+if(FEATURELINES_DPKG_DEB)
+  add_test(NAME package.cpack_deb
+    COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cpack_deb
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cpack_deb.cmake)
+  set_tests_properties(package.cpack_deb PROPERTIES TIMEOUT 300)
+endif()
