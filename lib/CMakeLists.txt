@@ -34,6 +34,7 @@ add_library(featurelines
   src/write_lines.cpp
   src/output_files.cpp
   src/report_json.cpp
+  src/openmesh_instances.cpp
 )
 add_library(featurelines::featurelines ALIAS featurelines)
 # featurelines/version.h is generated from version.h.in into the build tree.
@@ -49,12 +50,11 @@ target_link_libraries(featurelines
   PUBLIC OpenMeshCore
   PRIVATE Eigen3::Eigen nanoflann::nanoflann OpenMP::OpenMP_CXX)
 target_compile_options(featurelines PRIVATE -Wall -Wextra)
-# OpenMesh, Eigen and nanoflann are already system headers (/usr/include, -isystem), yet
-# GCC 12 reports -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec2f>::push_back
-# (Property.hh:120) where its virtual functions are instantiated after inlining. That code
-# is OpenMesh's, not ours: silence that one warning in the translation units that emit it.
+# OpenMesh, Eigen and nanoflann are system headers (/usr/include, -isystem), yet GCC 12
+# reports -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec2f>::push_back wherever it
+# is instantiated: types.h declares it extern, and this one file instantiates it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/io.cpp src/tools/sampling.cpp
+  set_source_files_properties(src/openmesh_instances.cpp
     PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 
