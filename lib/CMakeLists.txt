@@ -26,6 +26,7 @@ add_library(featurelines
   src/close_gaps.cpp
   src/clean_up.cpp
   src/refine_vertices.cpp
+  src/parameters.cpp
   src/pipeline.cpp
   src/report.cpp
   src/polylines.cpp
@@ -37,9 +38,8 @@ add_library(featurelines
   src/openmesh_instances.cpp
 )
 add_library(featurelines::featurelines ALIAS featurelines)
-# featurelines/version.h is generated from version.h.in into the build tree.
-configure_file(include/featurelines/version.h.in
-               "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h" @ONLY)
+# featurelines/version.h, from the project's VERSION (the one place the version is written).
+configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h" @ONLY)
 include(GNUInstallDirs)
 target_include_directories(featurelines PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -75,8 +75,7 @@ install(TARGETS featurelines EXPORT featurelinesTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(DIRECTORY include/featurelines DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         COMPONENT development
-        PATTERN tools EXCLUDE
-        PATTERN "*.in" EXCLUDE)
+        PATTERN tools EXCLUDE)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featurelines COMPONENT development)
 install(EXPORT featurelinesTargets NAMESPACE featurelines::

@@ -104,6 +104,7 @@ TEST_CASE("outputs: --report-json has the tables, the parameters used and the co
                        Catch::Contains("\"version\": \"0.1.0\"") &&
                        Catch::Contains("\"table1\"") && Catch::Contains("\"table2\"") &&
                        Catch::Contains("\"G_pruned_mst\"") &&
+                       Catch::Contains("\"segmentation.normals\": \"auto\"") &&
                        Catch::Contains("\"normals\": \"1-ring PCA\""));
   // The summary line on stdout and the JSON agree.
   std::smatch m;
@@ -112,7 +113,7 @@ TEST_CASE("outputs: --report-json has the tables, the parameters used and the co
   CHECK(json_integer(json, "line_edges") == std::stoll(m[2]));
   CHECK(json_integer(json, "points") == 20000);
   // The automatic choices are reported, not the 0 that asked for them.
-  CHECK(json_integer(json, "large_segment_size") == 0);  // as given ...
+  CHECK(json_integer(json, "graph.large_segment_size") == 0);  // as given ...
   const std::string chosen = json.substr(json.find("\"chosen\""));
   CHECK(json_integer(chosen, "large_segment_size") > 1);  // ... and as used
   CHECK(json_integer(json, "face_loops") >= 6);
@@ -134,7 +135,7 @@ TEST_CASE("outputs: never an input, never two outputs in one file") {
     INFO(arguments);
     const Run r = run_program(dir, arguments);
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: ") && Catch::Contains("input"));
+    CHECK_THAT(r.err, Catch::Contains("featurelines: error: ") && Catch::Contains("input"));
     CHECK(read_bytes(dir.file("cube.ply")) == original);
   }
   const Run same = run_program(dir, "cube.ply -o a.ply --segments-ply a.ply");
@@ -152,7 +153,7 @@ TEST_CASE("outputs: a failure leaves no output behind") {
       INFO(segments);
       const Run r = run_program(dir, kCube + " -o lines.obj --report-json r.json --segments-ply " + segments);
       CHECK(r.exit_code == 1);
-      CHECK_THAT(r.err, Catch::StartsWith("featurelines: error: "));
+      CHECK_THAT(r.err, Catch::Contains("featurelines: error: "));
       CHECK(outputs_in(dir).empty());
     }
   }

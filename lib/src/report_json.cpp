@@ -2,6 +2,7 @@
 // the run (the parameters after the automatic choices) and to check it (counts).
 #include "featurelines/report_json.h"
 
+#include "featurelines/parameter_table.h"
 #include "featurelines/version.h"
 
 #include <charconv>
@@ -38,7 +39,6 @@ std::string number(double value) {
 }
 
 std::string number(std::size_t value) { return std::to_string(value); }
-std::string number(int value) { return std::to_string(value); }
 std::string boolean(bool value) { return value ? "true" : "false"; }
 
 // An object written member by member, with two-space indentation.
@@ -60,16 +60,6 @@ class Object {
   int depth_;
   std::vector<std::string> members_;
 };
-
-const char* name_of(NormalEstimation n) {
-  switch (n) {
-    case NormalEstimation::one_ring_pca: return "one_ring";
-    case NormalEstimation::knn_pca: return "knn";
-    case NormalEstimation::input: return "input";
-    case NormalEstimation::automatic: return "auto";
-  }
-  return "";
-}
 
 std::string graph_size(const GraphSize& g) {
   return Object(2).add("vertices", number(g.vertices)).add("edges", number(g.edges)).str();
@@ -99,35 +89,25 @@ LineCounts count_lines(const LineMesh& lines) {
 std::string report_json(const Result& result, const Parameters& parameters,
                         const std::string& input) {
   const Report& r = result.report;
-  const SegmentationParameters& s = parameters.segmentation;
-  const GraphParameters& g = parameters.graph;
 
   Object chosen(2);
   chosen.add("normals", quoted(r.normals))
       .add("noise_level", number(r.noise_level))
       .add("large_segment_size", number(r.large_segment_size));
+  // Every parameter of the library's table, by its field name, as given.
   Object params(1);
-  params.add("k", number(s.k))
-      .add("alpha_degrees", number(s.alpha_degrees))
-      .add("beta_degrees", number(s.beta_degrees))
-      .add("normals", quoted(name_of(s.normals)))
-      .add("noise_threshold", number(s.noise_threshold))
-      .add("high_noise_threshold", number(s.high_noise_threshold))
-      .add("seed", std::to_string(s.seed))
-      .add("peel_crease_boundaries", boolean(s.peel_crease_boundaries))
-      .add("large_segment_size", number(g.large_segment_size))
-      .add("large_neighbor_search_depth", number(g.large_neighbor_search_depth))
-      .add("long_branch", number(g.long_branch))
-      .add("min_component_size", number(g.min_component_size))
-      .add("mst_weights", quoted(g.mst_weights == MstWeights::reciprocal_distance
-                                     ? "reciprocal"
-                                     : "euclidean"))
-      .add("max_new_edge_factor", number(g.max_new_edge_factor))
-      .add("polish", boolean(g.polish))
-      .add("gap_closing_factor", number(g.gap_closing_factor))
-      .add("min_crease_angle_degrees", number(g.min_crease_angle_degrees))
-      .add("threads", number(parameters.threads))
-      .add("chosen", chosen.str());
+  for (const ParameterDescriptor& d : parameter_table()) {
+    const double value = d.get(parameters);
+    std::string json;
+    switch (d.kind) {
+      case ParameterKind::boolean: json = boolean(value != 0); break;
+      case ParameterKind::choice: json = quoted(format_parameter_value(d, value)); break;
+      case ParameterKind::integer: json = format_parameter_value(d, value); break;
+      case ParameterKind::real: json = number(value); break;
+    }
+    params.add(d.key, json);
+  }
+  params.add("chosen", chosen.str());
 
   Object table1(1);
   table1.add("G_all", graph_size(r.g_all))

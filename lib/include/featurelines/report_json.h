@@ -23,8 +23,9 @@ struct LineCounts {
 LineCounts count_lines(const LineMesh& lines);
 
 /// One JSON object (UTF-8, ending in a newline): "program", "version", "input",
-/// "parameters" (every parameter as given, plus "chosen": the normal estimation actually
-/// used, the noise level measured, the large-segment size used), "table1" (vertices and
+/// "parameters" (every parameter of parameter_table() by its key, e.g. "segmentation.k",
+/// as given, plus "chosen": the normal estimation actually used, the noise level measured,
+/// the large-segment size used), "table1" (vertices and
 /// edges per graph), "table2" (seconds per step) and "counts". Numbers are written
 /// independently of the locale. `input` is the name of the input, e.g. its path.
 std::string report_json(const Result& result, const Parameters& parameters,
