@@ -2,15 +2,20 @@
 // The program only parses flags, reads, calls the library and writes: no algorithm here.
 #include "featurelines/errors.h"
 #include "featurelines/io.h"
+#include "featurelines/output_files.h"
 #include "featurelines/parameter_table.h"
 #include "featurelines/pipeline.h"
+#include "featurelines/report_json.h"
 #include "featurelines/version.h"
+#include "featurelines/write_lines.h"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -56,8 +61,15 @@ std::string usage() {
       "       normals if unit length, intensity, colours; a header may name them).\n"
       "\n"
       "output:\n" +
-      option_text("-o, --output FILE", "the feature lines as OBJ (v and l lines)") +
+      option_text("-o, --output FILE",
+                  "the feature lines, in the format of the extension: .obj (one l record per "
+                  "polyline), .ply (vertex and edge elements), .dxf (3D polylines); - = "
+                  "standard output") +
+      option_text("--output-format obj|ply|dxf", "the format of -o whatever its name (obj for -)") +
       option_text("--report", "print the paper's Table 1 (graph sizes) and Table 2 (times)") +
+      option_text("--report-json FILE",
+                  "the tables, the parameters used and counts of the result as JSON; - = "
+                  "standard output") +
       option_text("--segments-ply FILE",
                   "the points coloured by segment (binary PLY): smooth (large) segments in "
                   "random colours, small ones black");
@@ -110,6 +122,8 @@ struct Options {
   std::string input;
   std::string output;
   std::string segments_ply;
+  std::string report_json;
+  std::string output_format;
   bool report = false;
   bool help = false;
   bool version = false;
@@ -165,6 +179,12 @@ Options parse(int argc, char** argv) {
       o.output = next_value();
     } else if (arg == "--segments-ply") {
       o.segments_ply = next_value();
+    } else if (arg == "--report-json") {
+      o.report_json = next_value();
+    } else if (arg == "--output-format") {
+      o.output_format = next_value();
+      if (o.output_format != "obj" && o.output_format != "ply" && o.output_format != "dxf")
+        throw UsageError{"--output-format expects obj, ply or dxf, got '" + o.output_format + "'"};
     } else {
       // A parameter of the library's table: --FLAG VALUE, or --FLAG / --no-FLAG for a
       // boolean (--FLAG=VALUE for any).
@@ -190,8 +210,9 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.input.empty()) throw UsageError{"no input file"};
-  if (o.output.empty() && !o.report && o.segments_ply.empty())
-    throw UsageError{"nothing to do: give -o FILE, --report or --segments-ply FILE"};
+  if (o.output.empty() && !o.report && o.segments_ply.empty() && o.report_json.empty())
+    throw UsageError{
+        "nothing to do: give -o FILE, --report, --report-json FILE or --segments-ply FILE"};
   return o;
 }
 
@@ -207,10 +228,49 @@ featurelines::Rgb segment_color(featurelines::Index segment) {
           static_cast<std::uint8_t>(80 + ((z >> 16) & 0xff) % 176)};
 }
 
+// Writes `bytes` to the temporary file of an output; messages name the user's file.
+void write_output(const std::string& temporary, const std::string& target,
+                  const std::string& bytes) {
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  if (!out) throw fl::IoError("cannot open '" + target + "' for writing.");
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw fl::IoError("error while writing '" + target + "' (disk full?).");
+}
+
+/// Writes to standard output; a failed write (a closed pipe, a full disk, /dev/full) is an
+/// error like any other, not a silent success.
+void write_stdout(const std::string& bytes) {
+  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size())
+    throw fl::IoError("cannot write to standard output.");
+}
+
 int run(const Options& o) {
+  // The outputs are checked and created (as temporary files beside their targets) before
+  // the run, so a bad path fails at once; they are renamed into place only once everything,
+  // standard output included, has been written. On any error none of them is left.
+  const int to_stdout = (o.output == "-") + (o.report_json == "-") + (o.segments_ply == "-");
+  if (to_stdout > 1)
+    throw fl::InvalidInput(
+        "only one of -o, --report-json and --segments-ply can be '-' (standard output).");
+  const fl::LineFormat format =
+      !o.output_format.empty() ? fl::line_format_from_name(o.output_format)
+      : o.output == "-" || o.output.empty() ? fl::LineFormat::obj
+                                            : fl::line_format_of_path(o.output);
+  fl::OutputFiles files({o.input});
+  auto add = [&files](const std::string& target, const char* what) {
+    return target.empty() || target == "-" ? target : files.add(target, what);
+  };
+  const std::string lines_file = add(o.output, "the lines (-o)");
+  const std::string segments_file = add(o.segments_ply, "the segments (--segments-ply)");
+  const std::string json_file = add(o.report_json, "the report (--report-json)");
+  // What is for the user goes to standard output, unless that carries data.
+  std::string text;
+  FILE* const text_stream = to_stdout ? stderr : stdout;
+
   const featurelines::PointCloud cloud = featurelines::read_point_cloud(o.input);
   if (o.verbosity != Verbosity::quiet)
-    std::printf("read '%s': %s\n", o.input.c_str(), cloud.description.c_str());
+    std::fprintf(text_stream, "read '%s': %s\n", o.input.c_str(), cloud.description.c_str());
   if (o.parameters.segmentation.normals == featurelines::NormalEstimation::input &&
       cloud.normals.empty())
     throw featurelines::InvalidInput("'" + o.input +
@@ -248,7 +308,15 @@ int run(const Options& o) {
   }
   if (progress && terminal) std::fprintf(stderr, "\r%-47s\r", "");
 
-  if (!o.output.empty()) featurelines::write_lines_obj(o.output, result.lines);
+  std::string data_for_stdout;  // at most one output goes to standard output
+  if (!o.output.empty()) {
+    std::ostringstream bytes;
+    fl::write_lines(bytes, result.lines, format);
+    if (o.output == "-")
+      data_for_stdout = bytes.str();
+    else
+      write_output(lines_file, o.output, bytes.str());
+  }
   if (!o.segments_ply.empty()) {
     std::vector<featurelines::Rgb> colors(cloud.points.size());
     for (std::size_t i = 0; i < colors.size(); ++i) {
@@ -257,20 +325,44 @@ int run(const Options& o) {
                       ? segment_color(s)
                       : featurelines::Rgb{0, 0, 0};
     }
-    featurelines::write_colored_point_cloud_ply(o.segments_ply, cloud.points, colors);
+    // Standard output as a file: the PLY writer takes a path (nothing else is on stdout).
+    featurelines::write_colored_point_cloud_ply(
+        o.segments_ply == "-" ? "/dev/stdout" : segments_file, cloud.points, colors);
+  }
+  if (!o.report_json.empty()) {
+    const std::string json = fl::report_json(result, o.parameters, o.input);
+    if (o.report_json == "-")
+      data_for_stdout = json;
+    else
+      write_output(json_file, o.report_json, json);
   }
 
-  if (o.verbosity != Verbosity::quiet)
-    std::printf("%zu points, %zu segments (%zu small): %zu line vertices, %zu line edges%s%s\n",
-                result.report.point_count, result.report.segment_count,
-                result.report.small_segment_count, result.lines.n_vertices(),
-                result.lines.n_edges(), o.output.empty() ? "" : " -> ", o.output.c_str());
+  if (o.verbosity != Verbosity::quiet) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%zu points, %zu segments (%zu small): %zu line vertices, %zu line edges",
+                  result.report.point_count, result.report.segment_count,
+                  result.report.small_segment_count, result.lines.n_vertices(),
+                  result.lines.n_edges());
+    text += line;
+    if (!o.output.empty()) text += " -> " + (o.output == "-" ? "standard output" : o.output);
+    text += '\n';
+  }
   if (o.verbosity == Verbosity::verbose && !o.report)
     std::fprintf(stderr, "%s\n%s", featurelines::format_table1(result.report).c_str(),
                  featurelines::format_table2(result.report).c_str());
   if (o.report)
-    std::printf("\n%s\n%s", featurelines::format_table1(result.report).c_str(),
-                featurelines::format_table2(result.report).c_str());
+    text += "\n" + featurelines::format_table1(result.report) + "\n" +
+            featurelines::format_table2(result.report);
+  if (to_stdout) {
+    std::fputs(text.c_str(), stderr);
+    write_stdout(data_for_stdout);
+  } else {
+    write_stdout(text);
+  }
+  if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw fl::IoError("cannot write to standard output.");
+  files.commit();
   return 0;
 }
 

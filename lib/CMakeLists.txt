@@ -30,20 +30,33 @@ add_library(featurelines
   src/pipeline.cpp
   src/report.cpp
   src/polylines.cpp
+  src/face_loops.cpp
   src/io.cpp
+  src/write_lines.cpp
+  src/output_files.cpp
+  src/report_json.cpp
+  src/openmesh_instances.cpp
 )
 add_library(featurelines::featurelines ALIAS featurelines)
 # featurelines/version.h, from the project's VERSION (the one place the version is written).
 configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h" @ONLY)
+include(GNUInstallDirs)
 target_include_directories(featurelines PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(featurelines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(featurelines
   PUBLIC OpenMeshCore
   PRIVATE Eigen3::Eigen nanoflann::nanoflann OpenMP::OpenMP_CXX)
 target_compile_options(featurelines PRIVATE -Wall -Wextra)
+# OpenMesh, Eigen and nanoflann are system headers (/usr/include, -isystem), yet GCC 12
+# reports -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec2f>::push_back wherever it
+# is instantiated: types.h declares it extern, and this one file instantiates it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/openmesh_instances.cpp
+    PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 
 # Support for tests and benchmarks: shapes, surface sampling, scoring. Not the algorithm.
 add_library(featurelines_tools
@@ -54,12 +67,24 @@ add_library(featurelines_tools
 target_link_libraries(featurelines_tools PUBLIC featurelines PRIVATE Eigen3::Eigen nanoflann::nanoflann)
 target_compile_options(featurelines_tools PRIVATE -Wall -Wextra)
 
-include(GNUInstallDirs)
+# The installed package: the library, its public headers (not the tools), and a CMake
+# package so that find_package(featurelines 0.1 REQUIRED) gives featurelines::featurelines.
+include(CMakePackageConfigHelpers)
+set(FEATURELINES_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/featurelines")
 install(TARGETS featurelines EXPORT featurelinesTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(DIRECTORY include/featurelines DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        COMPONENT development
         PATTERN tools EXCLUDE)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h"
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featurelines)
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featurelines COMPONENT development)
 install(EXPORT featurelinesTargets NAMESPACE featurelines::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/featurelines)
+        DESTINATION ${FEATURELINES_CMAKE_DIR} COMPONENT development)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/featurelinesConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfig.cmake"
+  INSTALL_DESTINATION ${FEATURELINES_CMAKE_DIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/featurelinesConfigVersion.cmake"
+        DESTINATION ${FEATURELINES_CMAKE_DIR} COMPONENT development)

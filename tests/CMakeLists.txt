@@ -21,6 +21,9 @@ set(FEATURELINES_TESTS
   test_tools
   test_end_to_end
   test_bad_input
+  test_write_lines
+  test_face_loops
+  test_outputs
   test_readers
   test_reliability
   test_degenerate
@@ -47,6 +50,27 @@ foreach(name IN LISTS FEATURELINES_TESTS)
     catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT ${timeout})
   endif()
 endforeach()
+
+# The installed package as a library user sees it (issue 13): cmake --install into a
+# temporary prefix, then a separate project with find_package(featurelines 0.1 REQUIRED)
+# linking featurelines::featurelines alone.
+add_test(NAME package.install_and_find_package
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
+          -DBUILD_TYPE=$<IF:$<CONFIG:>,${CMAKE_BUILD_TYPE},$<CONFIG>>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set_tests_properties(package.install_and_find_package PROPERTIES TIMEOUT 300)
+
+# cpack -G DEB makes the two Debian packages, with the program, its man page and the
+# library's CMake package in them (into a scratch folder; nothing is installed).
+find_program(FEATURELINES_DPKG_DEB dpkg-deb)
+if(FEATURELINES_DPKG_DEB)
+  add_test(NAME package.cpack_deb
+    COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cpack_deb
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cpack_deb.cmake)
+  set_tests_properties(package.cpack_deb PROPERTIES TIMEOUT 300)
+endif()
 
 # The reproducers of ../shared/reliability about the pipeline and the outputs (the hidden
 # test case of test_reliability): disabled until the branches fixing them are merged.

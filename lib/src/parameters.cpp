@@ -122,7 +122,8 @@ std::vector<ParameterDescriptor> make_table() {
        FEATURELINES_WHOLE_FIELD(segmentation.peel_crease_boundaries)},
       {"graph.large_segment_size", "large-segment-size", "LargeSegmentSize",
        "Large segment size (0 = auto)", "N", kGraphs,
-       "segments with fewer points are feature candidates; 0 = the paper's mean segment size",
+       "segments with fewer points are feature candidates; 0 = the paper's mean segment size, "
+       "at most half the size of the segment holding the median point",
        "Segments with fewer points than this are small, i.e. feature candidates. 0 uses the "
        "paper's heuristic, the mean segment size. Raising it turns more segments into "
        "candidates: more and thicker lines.",
