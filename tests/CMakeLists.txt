@@ -73,12 +73,7 @@ if(FEATURELINES_DPKG_DEB)
 endif()
 
 # The reproducers of ../shared/reliability about the pipeline and the outputs (the hidden
-# test case of test_reliability): disabled until the branches fixing them are merged.
-option(FEATURELINES_RELIABILITY_ALL
-       "Also check the pipeline and output reproducers of FEATURELINES_RELIABILITY_DIR" OFF)
+# test case of test_reliability, run on its own so that its limit is its own).
 add_test(NAME test_reliability_pipeline_and_outputs
          COMMAND test_reliability "[pipeline]")
 set_tests_properties(test_reliability_pipeline_and_outputs PROPERTIES TIMEOUT 300)
-if(NOT FEATURELINES_RELIABILITY_ALL)
-  set_tests_properties(test_reliability_pipeline_and_outputs PROPERTIES DISABLED TRUE)
-endif()

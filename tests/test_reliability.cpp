@@ -246,8 +246,12 @@ TEST_CASE("reliability: pipeline and output reproducers have their correct outco
     ply.close();
     check_clean(run_program(dir, quoted(dir.file("identical.ply")) + " " + out), "identical.ply");
   }
-  SECTION("--long-branch 180 on a cube finishes") {
-    check_clean(run_file("cube_scale_1.ply", " --long-branch 180"), "cube_scale_1.ply");
+  SECTION("--long-branch 180 is refused by name; the largest allowed value finishes") {
+    const Run refused =
+        run_program(dir, quoted(kDir + "/cube_scale_1.ply") + " " + out + " --long-branch 180");
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.err, Catch::Contains("--long-branch") && Catch::Contains("180"));
+    check_clean(run_file("cube_scale_1.ply", " --long-branch 50"), "cube_scale_1.ply");
   }
   SECTION("the output may not overwrite the input, nor another output") {
     fs::copy_file(kDir + "/cube40.ply", dir.file("in.ply"));
