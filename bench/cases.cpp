@@ -139,6 +139,16 @@ const MeshModel kMeshModels[] = {
     {"abc7974", "abc_00007974_5_nhrep.obj", "abc_00007974_5_nhrep.fea",
      "ABC model 7974 (split mesh), NH-Rep"},
 };
+// The curved set (issue 11): ABC models with curved, filleted and freeform surfaces; the
+// .fea holds their `sharp: true` curves only (fillet rims are `sharp: false`).
+const MeshModel kCurvedModels[] = {
+    {"abc49", "abc_00000049_trimesh.obj", "abc_00000049_sharp_edges.fea", "ABC model 49 (cones, threads, chamfers)"},
+    {"abc58", "abc_00000058_trimesh.obj", "abc_00000058_sharp_edges.fea", "ABC model 58 (cones, torus and sphere blends)"},
+    {"abc2300", "abc_00002300_trimesh.obj", "abc_00002300_sharp_edges.fea", "ABC model 2300 (coarse torus/cylinder fillets)"},
+    {"abc3477", "abc_00003477_trimesh.obj", "abc_00003477_sharp_edges.fea", "ABC model 3477 (mostly smooth)"},
+    {"abc7681", "abc_00007681_trimesh.obj", "abc_00007681_sharp_edges.fea", "ABC model 7681 (planes, cylinders, B-splines, tori, spheres)"},
+    {"abc8053", "abc_00008053_trimesh.obj", "abc_00008053_sharp_edges.fea", "ABC model 8053 (B-spline patches)"},
+};
 constexpr const char* kBlockPoints = "block_points25k";
 constexpr const char* kPcednet = "pcednet0134";
 constexpr double kDihedralDegrees = 30.0;
@@ -172,6 +182,9 @@ std::vector<std::string> all_case_names() {
   for (const auto& m : kMeshModels) names.push_back(m.name);
   names.push_back(kBlockPoints);
   names.push_back(kPcednet);
+  for (const auto& n : shape_names(tools::curved_shapes())) names.push_back(n);
+  for (const auto& m : kCurvedModels) names.push_back(m.name);
+  for (const auto& n : shape_names(tools::smooth_shapes())) names.push_back(n);
   return names;
 }
 
@@ -262,6 +275,46 @@ std::vector<Case> make_cases(const std::vector<std::string>& wanted,
     notes << c.truth_points.size() << " labelled sharp points of " << c.given_points.size();
     c.notes = notes.str();
     c.sizes = {c.given_points.size()};
+    cases.push_back(std::move(c));
+  }
+  // The curved set: the project's curved shapes, then the ABC models.
+  for (const auto& shape : tools::curved_shapes()) {
+    const std::string name = normalise_name(shape.name);
+    if (!want(name)) continue;
+    Case c;
+    c.name = name;
+    c.set = "curved";
+    c.description = "project shape '" + shape.name + "', truth = its sharp curves";
+    c.mesh = shape.mesh;
+    c.truth = tools::sharp_segments(shape);
+    c.sizes = {default_size};
+    finish_mesh_case(c, 1e-6);
+    cases.push_back(std::move(c));
+  }
+  for (const auto& m : kCurvedModels) {
+    if (!want(m.name)) continue;
+    Case c;
+    c.name = m.name;
+    c.set = "curved";
+    c.mesh = tools::read_triangle_mesh(dir + m.file);
+    c.truth = tools::read_fea(dir + m.fea, c.mesh);
+    c.description = std::string(m.origin) + "; truth = " + m.fea + " (sharp: true curves)";
+    c.sizes = {default_size};
+    finish_mesh_case(c, 1e-6);
+    cases.push_back(std::move(c));
+  }
+  // The smooth controls: no truth; any line is false.
+  for (const auto& shape : tools::smooth_shapes()) {
+    const std::string name = normalise_name(shape.name);
+    if (!want(name)) continue;
+    Case c;
+    c.name = name;
+    c.set = "smooth";
+    c.description = "project shape '" + shape.name + "', smooth: no sharp curve, score = "
+                    "total line length / bounding-box diagonal";
+    c.mesh = shape.mesh;
+    c.sizes = {default_size};
+    c.area = tools::surface_area(c.mesh);
     cases.push_back(std::move(c));
   }
   return cases;

@@ -18,6 +18,10 @@ namespace featurelines::bench {
 struct Case {
   std::string name;         ///< short id used on the command line (--cases)
   std::string description;  ///< where it comes from and what its truth is
+  /// The set the case belongs to: "prismatic" (the original suite: planes and cylinders),
+  /// "curved" (creases between curved patches, fillets that must get no line) or "smooth"
+  /// (no crease at all: scored by the total line length / bounding-box diagonal).
+  std::string set = "prismatic";
   /// The surface that is sampled. Empty (no triangles) when the cloud is given.
   tools::TriangleMesh mesh;
   /// A given point cloud (block_points25k, pcednet): used as it is, never resampled.
@@ -51,7 +55,8 @@ struct Cloud {
   double tau = 0;           ///< 2 x spacing
 };
 
-/// Names of all cases in their fixed order (shapes first, then the data models).
+/// Names of all cases in their fixed order (shapes first, then the data models; then the
+/// curved set and the smooth controls).
 std::vector<std::string> all_case_names();
 
 /// Builds the named cases (all when `names` is empty). `data_dir` holds the shared models.

@@ -91,6 +91,7 @@ const char* kUsage = R"(usage: featurelines_quality [options]
                       (without it, the summary is printed only)
   --lines-dir DIR     write our lines of every cloud to DIR/CASE_POINTS_NOISE.obj (to
                       compare runs byte for byte, e.g. --threads 1 against --threads 2)
+                      and the cloud beside them as CASE_POINTS_NOISE.xyz
   --data DIR          the shared models (default: the FEATURELINES_DATA_DIR of the build)
   --label TEXT        a tag written into every CSV row (for scripted sweeps)
   --list              list the cases and exit
@@ -326,6 +327,8 @@ struct CloudResult {
   bool main_suite = true;
   std::size_t loops_total = 0;
   bool point_truth = false;
+  std::string set;                 ///< the case's set: prismatic, curved, smooth
+  double length_per_diagonal = 0;  ///< ours: total line length / bounding-box diagonal
   Run ours;
   std::size_t ours_vertices = 0, ours_edges = 0;
   std::vector<Run> vcm, pca;  // one per grid setting
@@ -349,6 +352,7 @@ CloudResult run_cloud(const bench::Case& c, const bench::Cloud& cloud, const Opt
   r.main_suite = cloud.main_suite;
   r.loops_total = c.closed_loops.size();
   r.point_truth = !c.truth_points.empty();
+  r.set = c.set;
 
   // Ours.
   try {
@@ -364,8 +368,21 @@ CloudResult run_cloud(const bench::Case& c, const bench::Cloud& cloud, const Opt
       name << o.lines_dir << "/" << c.name << "_" << cloud.size << "_" << cloud.noise * 100
            << ".obj";
       fl::write_lines_obj(name.str(), res.lines);
+      // The cloud beside its lines (for pictures: scripts/render_lines.py).
+      std::ofstream xyz(name.str().substr(0, name.str().size() - 4) + ".xyz");
+      for (const fl::Vec3& p : cloud.points) xyz << p[0] << " " << p[1] << " " << p[2] << "\n";
     }
-    if (r.point_truth) {
+    double length = 0;
+    for (auto e : res.lines.edges())
+      length += (res.lines.point(res.lines.to_vertex_handle(res.lines.halfedge_handle(e, 0))) -
+                 res.lines.point(res.lines.from_vertex_handle(res.lines.halfedge_handle(e, 0))))
+                    .norm();
+    const double diagonal = tools::bounding_box_diagonal(
+        c.mesh.vertices.empty() ? cloud.points : c.mesh.vertices);
+    r.length_per_diagonal = diagonal > 0 ? length / diagonal : 0;
+    if (c.set == "smooth") {
+      // No truth: the score stays 0; the line length is the measure.
+    } else if (r.point_truth) {
       r.ours.score = bench::score_lines_against_points(res.lines, c.truth_points, cloud.tau);
     } else {
       r.ours.score = tools::score_lines(res.lines, c.truth, cloud.tau);
@@ -467,14 +484,16 @@ std::string truth_self_check(const bench::Case& c, std::size_t size) {
 // ---------------------------------------------------------------------------------------
 // Aggregation.
 
-// The setting with the best mean F1 over the given clouds.
-std::size_t best_single(const std::vector<CloudResult>& results, bool vcm) {
+// The setting with the best mean F1 over the clouds of one set (each set has its own: the
+// curved set must not move the prismatic set's figures).
+std::size_t best_single(const std::vector<CloudResult>& results, bool vcm, const std::string& set) {
   const std::size_t n = vcm ? results.front().vcm.size() : results.front().pca.size();
   std::size_t best = 0;
   double best_mean = -1;
   for (std::size_t s = 0; s < n; ++s) {
     double sum = 0;
-    for (const auto& r : results) sum += (vcm ? r.vcm : r.pca)[s].score.f1;
+    for (const auto& r : results)
+      if (r.set == set) sum += (vcm ? r.vcm : r.pca)[s].score.f1;
     if (sum > best_mean + 1e-12) {
       best_mean = sum;
       best = s;
@@ -580,8 +599,14 @@ int main(int argc, char** argv) {
   }
 
   // Peers' best single settings over all clouds of this run.
-  const std::size_t vcm_single = o.vcm ? best_single(results, true) : 0;
-  const std::size_t pca_single = o.pca ? best_single(results, false) : 0;
+  const std::vector<std::string> sets{"prismatic", "curved", "smooth"};
+  std::map<std::string, std::size_t> vcm_single_of, pca_single_of;
+  for (const auto& set : sets) {
+    vcm_single_of[set] = o.vcm ? best_single(results, true, set) : 0;
+    pca_single_of[set] = o.pca ? best_single(results, false, set) : 0;
+  }
+  const std::size_t vcm_single = vcm_single_of["prismatic"];
+  const std::size_t pca_single = pca_single_of["prismatic"];
   const std::size_t vcm_example = o.vcm ? vg.example_index() : 0;
   const std::size_t pca_example = o.pca ? pg.example_index() : 0;
 
@@ -590,13 +615,15 @@ int main(int argc, char** argv) {
     rows.push_back({"ours", "defaults" + std::string(o.param_changes.empty() ? "" : " + changes"), r.ours, true});
     if (o.vcm) {
       rows.push_back({"VCM example", vg.setting(vcm_example), r.vcm[vcm_example], false});
-      rows.push_back({"VCM best single", vg.setting(vcm_single), r.vcm[vcm_single], false});
+      const std::size_t single = vcm_single_of.at(r.set);
+      rows.push_back({"VCM best single", vg.setting(single), r.vcm[single], false});
       const std::size_t b = oracle(r.vcm);
       rows.push_back({"VCM oracle", vg.setting(b), r.vcm[b], false});
     }
     if (o.pca) {
       rows.push_back({"PCA example", pg.setting(pca_example), r.pca[pca_example], false});
-      rows.push_back({"PCA best single", pg.setting(pca_single), r.pca[pca_single], false});
+      const std::size_t single = pca_single_of.at(r.set);
+      rows.push_back({"PCA best single", pg.setting(single), r.pca[single], false});
       const std::size_t b = oracle(r.pca);
       rows.push_back({"PCA oracle", pg.setting(b), r.pca[b], false});
     }
@@ -626,15 +653,52 @@ int main(int argc, char** argv) {
       summary << "\n";
       times << "\n";
     };
-    std::vector<const CloudResult*> all;
-    for (double level : levels) {
-      std::vector<const CloudResult*> set;
-      for (const auto& r : results)
-        if (r.main_suite && r.noise == level) set.push_back(&r);
-      line(pct(level), set);
-      all.insert(all.end(), set.begin(), set.end());
+    const std::string header = summary.str();
+    summary.str("");
+    times.str("");
+    for (const std::string& name : {std::string("prismatic"), std::string("curved")}) {
+      bool any = false;
+      for (const auto& r : results) any = any || r.set == name;
+      if (!any) continue;
+      if (name != "prismatic") {
+        summary << "\n**" << name << " set**\n\n";
+        times << "\n**" << name << " set**\n\n";
+      }
+      summary << header;
+      times << header;
+      std::vector<const CloudResult*> all;
+      for (double level : levels) {
+        std::vector<const CloudResult*> set;
+        for (const auto& r : results)
+          if (r.main_suite && r.noise == level && r.set == name) set.push_back(&r);
+        line(pct(level), set);
+        all.insert(all.end(), set.begin(), set.end());
+      }
+      if (levels.size() > 1) line("all", all);
     }
-    if (levels.size() > 1) line("all", all);
+  }
+  // The smooth controls: our total line length over the bounding-box diagonal.
+  std::ostringstream smooth;
+  {
+    std::vector<std::string> names;
+    for (const auto& r : results)
+      if (r.set == "smooth" && std::find(names.begin(), names.end(), cases[r.case_index].name) == names.end())
+        names.push_back(cases[r.case_index].name);
+    if (!names.empty()) {
+      smooth << "| case |";
+      for (double level : levels) smooth << " " << pct(level) << " |";
+      smooth << "\n|---|";
+      for (std::size_t i = 0; i < levels.size(); ++i) smooth << "---|";
+      smooth << "\n";
+      for (const auto& n : names) {
+        smooth << "| " << n << " |";
+        for (double level : levels)
+          for (const auto& r : results)
+            if (cases[r.case_index].name == n && r.noise == level && r.main_suite)
+              smooth << " " << fixed(r.length_per_diagonal) << " |";
+        smooth << "\n";
+      }
+    }
   }
 
   // Targets for ours (issue 4), measured.
@@ -643,7 +707,7 @@ int main(int argc, char** argv) {
   {
     std::vector<const CloudResult*> clean, mid, all;
     for (const auto& r : results) {
-      if (!r.main_suite) continue;
+      if (!r.main_suite || r.set != "prismatic") continue;
       all.push_back(&r);
       if (r.noise == 0) clean.push_back(&r);
       if (std::abs(r.noise - 0.002) < 1e-12) mid.push_back(&r);
@@ -682,9 +746,38 @@ int main(int argc, char** argv) {
       }
       targets << " " << (o.vcm || o.pca ? verdict(ok) : "n/a (no peer run)") << "\n";
     }
+    // Issue 11: the curved set and the smooth controls.
+    std::vector<const CloudResult*> curved_clean, curved_mid;
+    double smooth_worst = -1;
+    std::string smooth_worst_name;
+    for (const auto& r : results) {
+      if (!r.main_suite) continue;
+      if (r.set == "curved" && r.noise == 0) curved_clean.push_back(&r);
+      if (r.set == "curved" && std::abs(r.noise - 0.002) < 1e-12) curved_mid.push_back(&r);
+      if (r.set == "smooth" && r.length_per_diagonal > smooth_worst) {
+        smooth_worst = r.length_per_diagonal;
+        smooth_worst_name = cases[r.case_index].name + " at " + pct(r.noise);
+      }
+    }
+    if (!curved_clean.empty()) {
+      const double m = mean_of(curved_clean, f1);
+      targets << "- curved set, clean, mean F1 >= 0.85: " << fixed(m) << " " << verdict(m >= 0.85) << "\n";
+      machine << " curved_clean_mean_f1=" << fixed(m);
+    }
+    if (!curved_mid.empty()) {
+      const double m = mean_of(curved_mid, f1);
+      targets << "- curved set, 0.2% noise, mean F1 >= 0.80: " << fixed(m) << " " << verdict(m >= 0.80) << "\n";
+      machine << " curved_noise02_mean_f1=" << fixed(m);
+    }
+    if (smooth_worst >= 0) {
+      targets << "- smooth controls, every one <= 0.05 of its diagonal in lines: worst "
+              << smooth_worst_name << " " << fixed(smooth_worst) << " " << verdict(smooth_worst <= 0.05) << "\n";
+      machine << " smooth_max_length=" << fixed(smooth_worst);
+    }
     // Closed loops on the clean cube, stepped block and fandisk.
     for (const auto* r : clean) {
       const std::string& n = cases[r->case_index].name;
+      if (r->set != "prismatic") continue;
       const bool wanted = n == "cube" || n.find("step") != std::string::npos || n == "fandisk";
       if (!wanted) continue;
       targets << "- clean " << n << ", every true closed loop closed: " << r->ours.loops_closed
@@ -696,14 +789,16 @@ int main(int argc, char** argv) {
   // Per-cloud tables.
   std::ostringstream per_case, csv, grid_csv;
   csv << "label,case,points,noise_percent,spacing,tau,method,setting,precision,recall,f1,output,"
-         "open_ends,junctions,components,loops_closed,loops_total,seconds,error\n";
+         "open_ends,junctions,components,loops_closed,loops_total,seconds,error,set,"
+         "line_length_per_diagonal\n";
   grid_csv << "label,case,points,noise_percent,peer,setting,precision,recall,f1,output,seconds\n";
   for (const auto& r : results) {
     const bench::Case& c = cases[r.case_index];
     per_case << "### " << c.name << ", " << r.size << " points, noise " << pct(r.noise)
              << "\n\ntau = " << std::setprecision(4) << r.tau << " (spacing " << r.spacing << ")";
     if (!r.point_truth) per_case << ", " << r.loops_total << " true closed loops";
-    per_case << "; ours: " << r.ours_vertices << " line vertices, " << r.ours_edges << " edges\n\n";
+    per_case << "; ours: " << r.ours_vertices << " line vertices, " << r.ours_edges
+             << " edges, total length " << fixed(r.length_per_diagonal) << " x the diagonal\n\n";
     per_case << "| method | setting | P | R | F1 | output | open ends | junctions | components | closed loops | time (s) |\n"
                 "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Row& row : rows_of(r)) {
@@ -730,7 +825,8 @@ int main(int argc, char** argv) {
           << (row.lines ? std::to_string(s.components) : "") << ","
           << (row.lines && !r.point_truth ? std::to_string(row.run.loops_closed) : "") << ","
           << (row.lines && !r.point_truth ? std::to_string(r.loops_total) : "") << ","
-          << row.run.seconds << ",\"" << row.run.error << "\"\n";
+          << row.run.seconds << ",\"" << row.run.error << "\"," << r.set << ","
+          << (row.lines ? std::to_string(r.length_per_diagonal) : "") << "\n";
     }
     per_case << "\n";
     for (std::size_t s = 0; s < r.vcm.size(); ++s)
@@ -793,7 +889,8 @@ int main(int argc, char** argv) {
        << fixed(vg.example_b, 2) << " spacings of that 6475-point cloud). Grid: a in {"
        << list(vg.a) << "}, b in {" << list(vg.b) << "}, thresholds {" << list(vg.thresholds)
        << "}. Best single: "
-       << vg.setting(vcm_single) << (vg.on_border(vcm_single) ? " (on the border of the grid)" : "") << ". Check: the threshold sweep flagged " << mismatches
+       << vg.setting(vcm_single) << (vg.on_border(vcm_single) ? " (on the border of the grid)" : "")
+       << " (prismatic set; curved set: " << vg.setting(vcm_single_of["curved"]) << "). Check: the threshold sweep flagged " << mismatches
        << " points differently from vcm_is_on_feature_edge.\n";
   if (o.pca)
     md << "- PCA surface variation (Pauly et al. 2003): sigma = l0/(l0+l1+l2) over the k "
@@ -801,15 +898,25 @@ int main(int argc, char** argv) {
           "multi-scale and gives no single-scale default): k = 16, t = 0.05. Grid: k in {"
        << list(std::vector<double>(pg.k.begin(), pg.k.end()), 0) << "}, thresholds {"
        << list(pg.thresholds) << "}. Best single: "
-       << pg.setting(pca_single) << (pg.on_border(pca_single) ? " (on the border of the grid)" : "") << ".\n";
-  md << "- Best single = the setting with the best mean F1 over all clouds of this run; "
+       << pg.setting(pca_single) << (pg.on_border(pca_single) ? " (on the border of the grid)" : "")
+       << " (prismatic set; curved set: " << pg.setting(pca_single_of["curved"]) << ").\n";
+  md << "- Sets (issue 11): *prismatic* (the original suite: the first table), *curved* "
+        "(creases between curved patches; fillet rims are not creases: the project's filleted "
+        "box, bent tube with four rims and ridged sphere, and six ABC models with their "
+        "`sharp: true` curves as truth) and *smooth* controls (torus, sphere, bent capsule, "
+        "ellipsoid, freeform bump: no crease, scored by our total line length / diagonal). "
+        "Each set's means, and the peers' best single setting, are its own.\n";
+  md << "- Best single = the setting with the best mean F1 over all clouds of this run's set; "
         "oracle = the best setting per cloud (no user has it). \"output\" = line vertices (ours) or "
         "flagged points (peers): a band of flagged points as wide as tau costs a peer no "
         "precision, so compare it with the truth length / spacing. Times: wall seconds per cloud; "
         "the peers run single-threaded, ours with `threads` as above; a peer's time is that "
         "of the one setting (the grid search is not counted).\n\n";
   md << "## Summary: mean F1\n\n" << summary.str() << "\n## Summary: mean time per cloud (s)\n\n"
-     << times.str() << "\n## Targets (ours)\n\n" << targets.str() << "\n";
+     << times.str() << "\n";
+  if (!smooth.str().empty())
+    md << "## Smooth controls: our total line length / bounding-box diagonal\n\n" << smooth.str() << "\n";
+  md << "## Targets (ours)\n\n" << targets.str() << "\n";
   if (!sizes.str().empty()) md << "## Sample size\n" << sizes.str() << "\n";
   md << "## Cases\n\n";
   for (const auto& c : cases) {
@@ -823,7 +930,8 @@ int main(int argc, char** argv) {
   }
   md << "\n## Per cloud\n\n" << per_case.str();
 
-  std::cout << "Mean F1\n" << summary.str() << "\nMean time (s)\n" << times.str() << "\nTargets\n"
+  std::cout << "Mean F1\n" << summary.str() << "\nMean time (s)\n" << times.str()
+            << "\nSmooth controls (line length / diagonal)\n" << smooth.str() << "\nTargets\n"
             << targets.str() << "\nSUMMARY" << machine.str() << "\n";
   if (!o.out.empty()) {
     const auto write = [&](const std::string& name, const std::string& text) {

@@ -5,7 +5,10 @@
 
 #include "featurelines/errors.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 
 namespace featurelines::tools {
 namespace {
@@ -126,6 +129,96 @@ std::vector<P2> circle(double radius, bool counter_clockwise) {
   return ring;
 }
 
+
+// ---------------------------------------------------------------------------------------
+// Curved surfaces. Tessellated finely (facet angles of 1-3 degrees), so that the facets'
+// own creases are far below any crease threshold.
+
+struct D3 {
+  double x, y, z;
+};
+Vec3 to_vec(const D3& p) {
+  return Vec3(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+}
+
+/// A surface over the cube [-1,1]^3's boundary lattice (n divisions per edge), each lattice
+/// point mapped through `place` (its unit direction in, a surface point out): closed
+/// star-shaped surfaces without poles. `vertex(i, j, k)` gives the vertex of a lattice point.
+class CubeLattice {
+ public:
+  CubeLattice(int n, const std::function<D3(const D3&)>& place) : n_(n) {
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side <= n; side += n) {
+        // Face `axis` = side; (a, b) run over the two other axes, right-handed outwards.
+        const int a_axis = (axis + 1) % 3, b_axis = (axis + 2) % 3;
+        for (int a = 0; a < n; ++a)
+          for (int b = 0; b < n; ++b) {
+            Index q[4];
+            const int da[4] = {0, 1, 1, 0}, db[4] = {0, 0, 1, 1};
+            for (int c = 0; c < 4; ++c) {
+              int ijk[3];
+              ijk[axis] = side;
+              ijk[a_axis] = a + da[c];
+              ijk[b_axis] = b + db[c];
+              q[c] = vertex(ijk[0], ijk[1], ijk[2], place);
+            }
+            if (side == n) {
+              mesh_.triangles.push_back({q[0], q[1], q[2]});
+              mesh_.triangles.push_back({q[0], q[2], q[3]});
+            } else {
+              mesh_.triangles.push_back({q[0], q[2], q[1]});
+              mesh_.triangles.push_back({q[0], q[3], q[2]});
+            }
+          }
+      }
+  }
+  Index vertex(int i, int j, int k) const { return ids_.at(key(i, j, k)); }
+  TriangleMesh& mesh() { return mesh_; }
+
+ private:
+  long key(int i, int j, int k) const { return (long(i) * (n_ + 1) + j) * (n_ + 1) + k; }
+  Index vertex(int i, int j, int k, const std::function<D3(const D3&)>& place) {
+    auto [it, inserted] = ids_.emplace(key(i, j, k), static_cast<Index>(mesh_.vertices.size()));
+    if (inserted) {
+      D3 d{2.0 * i / n_ - 1, 2.0 * j / n_ - 1, 2.0 * k / n_ - 1};
+      const double l = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      mesh_.vertices.push_back(to_vec(place({d.x / l, d.y / l, d.z / l})));
+    }
+    return it->second;
+  }
+  int n_;
+  TriangleMesh mesh_;
+  std::map<long, Index> ids_;
+};
+
+/// A grid surface (u, v) in [0,1]^2 with nu x nv cells; a wrapped direction joins its last
+/// row to its first. Returns the index of the first vertex; vertex (i, j) is first + i * cols + j.
+Index add_grid(TriangleMesh& mesh, int nu, int nv, bool wrap_u, bool wrap_v,
+               const std::function<D3(double, double)>& place) {
+  const auto first = static_cast<Index>(mesh.vertices.size());
+  const int rows = wrap_u ? nu : nu + 1, cols = wrap_v ? nv : nv + 1;
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) mesh.vertices.push_back(to_vec(place(double(i) / nu, double(j) / nv)));
+  const auto at = [&](int i, int j) {
+    return first + static_cast<Index>((i % rows) * cols + (j % cols));
+  };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return first;
+}
+
+/// A point of a tube of radius r around the circle of radius `bend` in the xy-plane, at
+/// angle u along the circle and v around the tube.
+D3 tube_point(double bend, double r, double u, double v) {
+  const double rho = bend + r * std::cos(v);
+  return {rho * std::cos(u), rho * std::sin(u), r * std::sin(v)};
+}
+
+constexpr double kTubeBend = 0.6, kTubeSweep = M_PI;
+
 }  // namespace
 
 Shape make_cube(double size) {
@@ -227,6 +320,169 @@ Shape make_shallow_crease(double crease_degrees) {
 std::vector<Shape> all_shapes() {
   return {make_cube(), make_stepped_block(), make_cylinder(), make_cylinder_with_hole(),
           make_rounded_and_sharp_part(), make_shallow_crease()};
+}
+
+Shape make_filleted_box(double fillet) {
+  constexpr double w = 0.8, h = 0.6;
+  if (!(fillet > 0 && fillet < h / 2)) throw InvalidInput("make_filleted_box: fillet must be in (0, 0.3).");
+  constexpr int arc_segments = kCircleSegments / 4;
+  Profile box;
+  const double cx[4] = {w / 2 - fillet, -w / 2 + fillet, -w / 2 + fillet, w / 2 - fillet};
+  const double cy[4] = {h / 2 - fillet, h / 2 - fillet, -h / 2 + fillet, -h / 2 + fillet};
+  for (int corner = 0; corner < 4; ++corner)
+    for (int i = 0; i <= arc_segments; ++i) {
+      const double a = 0.5 * M_PI * (corner + double(i) / arc_segments);
+      box.add(cx[corner] + fillet * std::cos(a), cy[corner] + fillet * std::sin(a), false);
+    }
+  return extrude("filleted_box", box, -0.6, 0.6);
+}
+
+Shape make_bent_tube_with_rims() {
+  constexpr double outer = 0.15, inner = 0.10;
+  constexpr int nu = 160, nv = 128;
+  Shape shape;
+  shape.name = "bent_tube_with_rims";
+  TriangleMesh& mesh = shape.mesh;
+  const Index o = add_grid(mesh, nu, nv, false, true, [&](double u, double v) {
+    return tube_point(kTubeBend, outer, kTubeSweep * u, 2 * M_PI * v);
+  });
+  const Index in = add_grid(mesh, nu, nv, false, true, [&](double u, double v) {
+    return tube_point(kTubeBend, inner, kTubeSweep * u, -2 * M_PI * v);
+  });
+  // Inner vertex j sits at angle -j: the outer vertex (nv - j) % nv.
+  const auto inner_at = [&](int i, int j) { return in + static_cast<Index>(i * nv + (nv - j % nv) % nv); };
+  for (int i : {0, nu}) {
+    for (int j = 0; j < nv; ++j) {
+      const Index o0 = o + static_cast<Index>(i * nv + j), o1 = o + static_cast<Index>(i * nv + (j + 1) % nv);
+      mesh.triangles.push_back({inner_at(i, j), o1, o0});
+      mesh.triangles.push_back({inner_at(i, j), inner_at(i, j + 1), o1});
+    }
+    std::vector<Vec3> outer_rim, inner_rim;
+    for (int j = 0; j <= nv; ++j) {
+      outer_rim.push_back(mesh.vertices[o + static_cast<Index>(i * nv + j % nv)]);
+      inner_rim.push_back(mesh.vertices[inner_at(i, j)]);
+    }
+    shape.sharp_curves.push_back(outer_rim);
+    shape.sharp_curves.push_back(inner_rim);
+  }
+  return shape;
+}
+
+Shape make_ridged_sphere() {
+  constexpr int n = 64;
+  constexpr double offset = 0.5;  // the ball of face +x is centred at -offset * x
+  Shape shape;
+  shape.name = "ridged_sphere";
+  CubeLattice lattice(n, [&](const D3& u) {
+    // The intersection of the balls: along the ray, the nearest exit.
+    double t = 1e30;
+    const double comp[3] = {u.x, u.y, u.z};
+    for (int axis = 0; axis < 3; ++axis)
+      for (double sign : {1.0, -1.0}) {
+        const double uc = -sign * offset * comp[axis];  // u . centre
+        t = std::min(t, uc + std::sqrt(uc * uc - offset * offset + 1.0));
+      }
+    return D3{t * u.x, t * u.y, t * u.z};
+  });
+  shape.mesh = lattice.mesh();
+  // The ridges are the images of the cube's 12 edges.
+  for (int axis = 0; axis < 3; ++axis)
+    for (int a : {0, n})
+      for (int b : {0, n}) {
+        std::vector<Vec3> ridge;
+        for (int t = 0; t <= n; ++t) {
+          int ijk[3];
+          ijk[axis] = t;
+          ijk[(axis + 1) % 3] = a;
+          ijk[(axis + 2) % 3] = b;
+          ridge.push_back(shape.mesh.vertices[lattice.vertex(ijk[0], ijk[1], ijk[2])]);
+        }
+        shape.sharp_curves.push_back(ridge);
+      }
+  return shape;
+}
+
+std::vector<Shape> curved_shapes() {
+  return {make_filleted_box(), make_bent_tube_with_rims(), make_ridged_sphere()};
+}
+
+Shape make_torus() {
+  Shape shape;
+  shape.name = "torus";
+  add_grid(shape.mesh, 256, 128, true, true, [](double u, double v) {
+    return tube_point(0.5, 0.2, 2 * M_PI * u, 2 * M_PI * v);
+  });
+  return shape;
+}
+
+Shape make_sphere() {
+  Shape shape;
+  shape.name = "sphere";
+  shape.mesh = CubeLattice(64, [](const D3& u) { return D3{0.5 * u.x, 0.5 * u.y, 0.5 * u.z}; }).mesh();
+  return shape;
+}
+
+Shape make_smooth_bent_tube() {
+  constexpr double r = 0.15;
+  constexpr int caps = 32, along = 160, around = 128;
+  Shape shape;
+  shape.name = "smooth_bent_tube";
+  // Rows: the first hemispherical end from its pole, the tube, the second end to its pole
+  // (the pole rows are single points: their triangles have no area and get no samples).
+  add_grid(shape.mesh, 2 * caps + along, around, false, true, [&](double s, double v) {
+    const double row = s * (2 * caps + along);
+    const double angle = 2 * M_PI * v;
+    double u, back;  // angle along the bend; distance beyond its end, as an angle on the cap
+    if (row < caps) {
+      u = 0;
+      back = -0.5 * M_PI * (1 - row / caps);
+    } else if (row > caps + along) {
+      u = kTubeSweep;
+      back = 0.5 * M_PI * (row - caps - along) / caps;
+    } else {
+      u = kTubeSweep * (row - caps) / along;
+      back = 0;
+    }
+    const D3 p = tube_point(kTubeBend, r * std::cos(back), u, angle);
+    const double out = r * std::sin(back);  // along the bend's tangent (-sin u, cos u, 0)
+    return D3{p.x - out * std::sin(u), p.y + out * std::cos(u), p.z};
+  });
+  return shape;
+}
+
+Shape make_ellipsoid() {
+  Shape shape;
+  shape.name = "ellipsoid";
+  shape.mesh = CubeLattice(72, [](const D3& u) { return D3{0.6 * u.x, 0.4 * u.y, 0.25 * u.z}; }).mesh();
+  return shape;
+}
+
+Shape make_freeform_bump() {
+  Shape shape;
+  shape.name = "freeform_bump";
+  // Bumps (and one dent) on a sphere: centre direction, height, width.
+  struct Bump {
+    D3 d;
+    double height, width2;
+  };
+  const Bump bumps[] = {{{0, 0, 1}, 0.35, 0.15},
+                        {{0.8, 0, 0.6}, 0.25, 0.08},
+                        {{-0.6, 0.8, 0}, 0.3, 0.2},
+                        {{0, -0.6, -0.8}, -0.2, 0.25}};
+  shape.mesh = CubeLattice(96, [&](const D3& u) {
+    double radius = 0.5;
+    for (const Bump& b : bumps) {
+      const double dx = u.x - b.d.x, dy = u.y - b.d.y, dz = u.z - b.d.z;
+      radius += 0.5 * b.height * std::exp(-(dx * dx + dy * dy + dz * dz) / b.width2);
+    }
+    return D3{radius * u.x, radius * u.y, radius * u.z};
+  }).mesh();
+  return shape;
+}
+
+std::vector<Shape> smooth_shapes() {
+  return {make_torus(), make_sphere(), make_smooth_bent_tube(), make_ellipsoid(),
+          make_freeform_bump()};
 }
 
 std::vector<LineSegment> sharp_segments(const Shape& shape) {

@@ -32,8 +32,39 @@ Shape make_rounded_and_sharp_part();
 /// closed thin slab whose other edges are sharp too.
 Shape make_shallow_crease(double crease_degrees = 25.0);
 
-/// All of the above, in a fixed order.
+/// All of the above, in a fixed order (the prismatic shapes).
 std::vector<Shape> all_shapes();
+
+// Curved shapes (issue 11): creases between curved patches, and smooth surfaces with no
+// crease at all, on which a feature-line detector must draw nothing.
+
+/// A box 1.2 x 0.8 x 0.6 whose four long edges (along z) are fillets of radius `fillet`:
+/// the sharp curves are the two cap outlines; the eight fillet rims are not creases.
+Shape make_filleted_box(double fillet = 0.12);
+/// A hollow tube (outer radius 0.15, inner 0.1) bent through 180 degrees about a circle of
+/// radius 0.6, closed by two flat annular ends: four sharp circular rims.
+Shape make_bent_tube_with_rims();
+/// A sphere cut by sharp ridges: the intersection of six balls of radius 1 whose spheres
+/// pass through (+-0.5, 0, 0), (0, +-0.5, 0), (0, 0, +-0.5); a "curved cube" whose 12
+/// ridges meet at about 41 degrees between curved faces.
+Shape make_ridged_sphere();
+/// The shapes with creases between curved patches, in a fixed order.
+std::vector<Shape> curved_shapes();
+
+/// A torus (major radius 0.5, minor 0.2): no sharp curve.
+Shape make_torus();
+/// A sphere of radius 0.5: no sharp curve.
+Shape make_sphere();
+/// A capsule (tube radius 0.15, hemispherical ends) bent through 180 degrees about a
+/// circle of radius 0.6: no sharp curve.
+Shape make_smooth_bent_tube();
+/// An ellipsoid with semi-axes 0.6, 0.4, 0.25: no sharp curve.
+Shape make_ellipsoid();
+/// A closed freeform surface: a sphere of radius 0.5 with three smooth Gaussian bumps and
+/// a dent (radius of curvature down to about 0.1): no sharp curve.
+Shape make_freeform_bump();
+/// The smooth controls, in a fixed order.
+std::vector<Shape> smooth_shapes();
 
 /// The segments of the sharp curves.
 std::vector<LineSegment> sharp_segments(const Shape& shape);
