@@ -122,6 +122,12 @@ std::string usage() {
          "                             meet at less than DEG degrees; 0 = keep all (" +
          number(graph.min_crease_angle_degrees) +
          ")\n"
+         "  --no-crease-test           skip the two-scale crease test (ours): lines may then\n"
+         "                             follow smooth bends and fillet rims\n"
+         "  --crease-test-scale S      inner scale of the crease test in sample spacings;\n"
+         "                             0 = automatic from the noise (default " +
+         number(graph.crease_test_scale) +
+         ")\n"
          "other:\n"
          "  --threads N                worker threads, 0 = all cores (default " +
          number(static_cast<long long>(d.threads)) +
@@ -208,6 +214,11 @@ Options parse(int argc, char** argv) {
       seg.peel_crease_boundaries = false;
       continue;
     }
+    if (arg == "--no-crease-test") {
+      if (has_inline_value) throw UsageError{"--no-crease-test takes no value"};
+      graph.two_scale_crease_test = false;
+      continue;
+    }
     if (arg == "--no-polish") {
       if (has_inline_value) throw UsageError{"--no-polish takes no value"};
       graph.polish = false;
@@ -217,7 +228,7 @@ Options parse(int argc, char** argv) {
         "-o", "--output", "--segments-ply", "--k", "--alpha", "--beta", "--normals", "--noise-threshold", "--high-noise-threshold", "--seed",
         "--large-segment-size", "--large-neighbor-depth", "--long-branch", "--min-component",
         "--mst-weights", "--max-new-edge-factor", "--gap-closing-factor", "--min-crease-angle",
-        "--threads"};
+        "--crease-test-scale", "--threads"};
     if (std::find(std::begin(value_flags), std::end(value_flags), arg) == std::end(value_flags))
       throw UsageError{"unknown option '" + arg + "'"};
     if (!has_inline_value) {
@@ -274,6 +285,8 @@ Options parse(int argc, char** argv) {
       graph.gap_closing_factor = parse_real(arg, value);
     } else if (arg == "--min-crease-angle") {
       graph.min_crease_angle_degrees = parse_real(arg, value);
+    } else if (arg == "--crease-test-scale") {
+      graph.crease_test_scale = parse_real(arg, value);
     } else if (arg == "--threads") {
       o.parameters.threads = static_cast<int>(parse_integer(arg, value, 0, 1024));
     }

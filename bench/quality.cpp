@@ -102,7 +102,8 @@ const char* kUsage = R"(usage: featurelines_quality [options]
   --high-noise-threshold X  --seed N
   --large-segment-size N  --large-neighbor-depth N  --long-branch N  --min-component N
   --mst-weights reciprocal|euclidean  --max-new-edge-factor F  --peel 0|1  --polish 0|1
-  --gap-closing-factor F  --min-crease-angle DEG  --threads N
+  --gap-closing-factor F  --min-crease-angle DEG  --crease-test 0|1
+  --crease-test-scale N  --threads N
 )";
 
 std::vector<std::string> split(const std::string& s, const std::string& seps) {
@@ -150,6 +151,8 @@ void set_parameter(fl::Parameters& p, std::string key, const std::string& value)
   else if (key == "peel") p.segmentation.peel_crease_boundaries = as_int() != 0;
   else if (key == "gap-closing-factor") p.graph.gap_closing_factor = as_double();
   else if (key == "min-crease-angle") p.graph.min_crease_angle_degrees = as_double();
+  else if (key == "crease-test") p.graph.two_scale_crease_test = as_int() != 0;
+  else if (key == "crease-test-scale") p.graph.crease_test_scale = as_double();
   else if (key == "threads") p.threads = as_int();
   else throw std::invalid_argument("unknown parameter '" + key + "'");
 }
@@ -231,7 +234,9 @@ std::string describe(const fl::Parameters& p) {
     << ", peel=" << (p.segmentation.peel_crease_boundaries ? "on" : "off")
     << ", polish=" << (p.graph.polish ? "on" : "off")
     << ", gap_closing_factor=" << p.graph.gap_closing_factor
-    << ", min_crease_angle=" << p.graph.min_crease_angle_degrees << ", threads=" << p.threads;
+    << ", min_crease_angle=" << p.graph.min_crease_angle_degrees
+    << ", crease_test=" << (p.graph.two_scale_crease_test ? "on" : "off")
+    << ", crease_test_scale=" << p.graph.crease_test_scale << ", threads=" << p.threads;
   return s.str();
 }
 
@@ -371,6 +376,11 @@ CloudResult run_cloud(const bench::Case& c, const bench::Cloud& cloud, const Opt
       // The cloud beside its lines (for pictures: scripts/render_lines.py).
       std::ofstream xyz(name.str().substr(0, name.str().size() - 4) + ".xyz");
       for (const fl::Vec3& p : cloud.points) xyz << p[0] << " " << p[1] << " " << p[2] << "\n";
+      // And the truth, as OBJ lines (its segments unjoined).
+      std::ofstream truth(o.lines_dir + "/" + c.name + "_truth.obj");
+      for (const auto& s : c.truth)
+        truth << "v " << s.a[0] << " " << s.a[1] << " " << s.a[2] << "\nv " << s.b[0] << " "
+              << s.b[1] << " " << s.b[2] << "\nl -2 -1\n";
     }
     double length = 0;
     for (auto e : res.lines.edges())

@@ -14,6 +14,7 @@ add_library(featurelines
   src/grow_connect.cpp
   src/close_gaps.cpp
   src/clean_up.cpp
+  src/crease_test.cpp
   src/refine_vertices.cpp
   src/pipeline.cpp
   src/report.cpp

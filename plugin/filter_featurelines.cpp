@@ -434,6 +434,8 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(MeshDocument& md,
     if (a < 0 || b < 0 || size_t(a) >= lines.n_vertices() || size_t(b) >= lines.n_vertices())
       return fail("internal error: a line edge has an invalid vertex");
   }
+  if (result.line_vertex_crease_angle.size() != lines.n_vertices())
+    return fail("internal error: the result has no crease angle for some line vertices");
   for (featurelines::Index s : result.segment_of_point)
     if (s >= result.segment_is_large.size())
       return fail("internal error: a point's segment id is out of range");
@@ -450,7 +452,9 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(MeshDocument& md,
   }
 
   MeshModel* out = md.addNewMesh("", kLayerName, false);
-  out->updateDataMask(MeshModel::MM_VERTCOLOR);
+  // The crease angle (degrees) of every line vertex is its quality: colour or select the
+  // lines by sharpness with MeshLab's quality filters.
+  out->updateDataMask(MeshModel::MM_VERTCOLOR | MeshModel::MM_VERTQUALITY);
   CMeshO& lm = out->cm;
   if (lines.n_vertices() > 0) {
     auto v = vcg::tri::Allocator<CMeshO>::AddVertices(lm, lines.n_vertices());
@@ -458,6 +462,7 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(MeshDocument& md,
       const auto& q = lines.point(vh);
       v[vh.idx()].P() = Point3m(Scalarm(q[0]), Scalarm(q[1]), Scalarm(q[2]));
       v[vh.idx()].C() = kLineColor;
+      v[vh.idx()].Q() = CMeshO::VertexType::QualityType(result.line_vertex_crease_angle[size_t(vh.idx())]);
     }
   }
   if (lines.n_edges() > 0) {

@@ -25,7 +25,7 @@ def read_lines(path):
             if w[0] == "v":
                 vertices.append([float(x) for x in w[1:4]])
             elif w[0] == "l":
-                idx = [int(x) - 1 for x in w[1:]]
+                idx = [int(x) - 1 if int(x) > 0 else len(vertices) + int(x) for x in w[1:]]
                 edges += list(zip(idx[:-1], idx[1:]))
     return np.array(vertices).reshape(-1, 3), edges
 
@@ -36,6 +36,7 @@ def main():
     ap.add_argument("lines")
     ap.add_argument("out")
     ap.add_argument("--title", default="")
+    ap.add_argument("--truth", help="OBJ lines of the true sharp curves, drawn thin in blue")
     ap.add_argument("--max-points", type=int, default=20000)
     a = ap.parse_args()
     pts = np.loadtxt(a.points, usecols=(0, 1, 2))
@@ -50,6 +51,10 @@ def main():
     for k, (elev, azim) in enumerate(views):
         ax = fig.add_subplot(1, len(views), k + 1, projection="3d")
         ax.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=0.3, c="0.6", alpha=0.35, linewidths=0)
+        if a.truth:
+            tv, te = read_lines(a.truth)
+            ax.add_collection3d(Line3DCollection([[tv[i], tv[j]] for i, j in te],
+                                                 colors="tab:blue", linewidths=0.6))
         if segs:
             ax.add_collection3d(Line3DCollection(segs, colors="tab:red", linewidths=1.2))
         for d, set_lim in enumerate((ax.set_xlim, ax.set_ylim, ax.set_zlim)):

@@ -4,6 +4,7 @@
 
 #include "featurelines/clean_up.h"
 #include "featurelines/close_gaps.h"
+#include "featurelines/crease_test.h"
 #include "featurelines/errors.h"
 #include "featurelines/feature_graph.h"
 #include "featurelines/grow_connect.h"
@@ -32,6 +33,8 @@ void check_graph_parameters(const GraphParameters& p) {
     throw InvalidInput("large_neighbor_search_depth must be >= 0");
   if (p.long_branch < 1) throw InvalidInput("long_branch must be >= 1");
   if (p.min_component_size < 0) throw InvalidInput("min_component_size must be >= 0");
+  if (!(p.crease_test_scale == 0 || (p.crease_test_scale >= 1 && p.crease_test_scale <= 20)))
+    throw InvalidInput("crease_test_scale must be 0 (automatic) or in [1, 20] sample spacings");
 }
 
 GraphSize size_of(const FeatureGraph& g) { return {g.vertex_count(), g.edge_count()}; }
@@ -69,12 +72,17 @@ class StepClock {
 };
 
 LineMesh to_line_mesh(const FeatureGraph& g_clean, const std::vector<Vec3>& positions,
-                      std::size_t segment_count, std::vector<Index>* line_vertex_segment) {
+                      std::size_t segment_count, const std::vector<float>& crease_angles,
+                      Result& result) {
   LineMesh lines;
+  // Named, so that it travels with the mesh (and the plugin finds it).
+  auto angle = OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, float>(lines, kCreaseAngleProperty);
   std::vector<LineMesh::VertexHandle> handle(g_clean.slot_count());
   for (Index v : g_clean.vertices()) {
     handle[v] = lines.add_vertex(positions[v]);
-    line_vertex_segment->push_back(v < segment_count ? v : kNoSegment);
+    angle[handle[v]] = crease_angles[v];
+    result.line_vertex_segment.push_back(v < segment_count ? v : kNoSegment);
+    result.line_vertex_crease_angle.push_back(crease_angles[v]);
   }
   for (const Edge& e : g_clean.edges()) lines.new_edge(handle[e.first], handle[e.second]);
   return lines;
@@ -171,10 +179,21 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
   // chains at the corners where three creases meet, and clean up again.
   // New corner vertices get positions after the representative points.
   std::vector<Vec3> positions = g_all.representative_point;
+  CreaseTestParameters crease_test;
+  // Automatic: the scale follows the normals' own smoothing (their neighbourhood), so
+  // that the fits see the noise averaged out (measured on the curved set, issue 11).
+  crease_test.scale_spacings =
+      gp.crease_test_scale != 0 ? gp.crease_test_scale
+      : step1.normals_used == NormalEstimation::one_ring_pca ? 2.0
+      : step1.normals_neighbors > parameters.segmentation.k  ? 5.0
+                                                             : 4.0;
+  std::vector<float> crease_angles;  // per slot, degrees (crease_test.h)
   if (gp.polish) {
     RefinementParameters refinement;
     refinement.min_crease_angle_degrees = gp.min_crease_angle_degrees;
-    refine_vertices(graph, points, step1, g_all, refinement, positions);
+    refinement.two_scale_crease_test = gp.two_scale_crease_test;
+    refinement.crease_test = crease_test;
+    refine_vertices(graph, points, step1, g_all, refinement, positions, &crease_angles);
     graph = merge_close_vertices(std::move(graph), positions,
                                  0.75 * median_edge_length(graph, positions));
     graph = break_short_cycles(std::move(graph), positions, 12);
@@ -185,11 +204,14 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
     graph = slide_junctions_to_corners(std::move(graph), positions);
     graph = remove_spikes_at_junctions(std::move(graph), positions, 60);
     graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
+  } else {
+    crease_angles = measure_crease_angles(graph, points, step1, g_all.is_large, crease_test);
   }
+  fill_unmeasured_crease_angles(graph, crease_angles);
   report.seconds_polish = clock.next(1.0, "done");
   report.g_polished = size_of(graph);
 
-  result.lines = to_line_mesh(graph, positions, g_all.vertex_count(), &result.line_vertex_segment);
+  result.lines = to_line_mesh(graph, positions, g_all.vertex_count(), crease_angles, result);
   result.normals = std::move(step1.normals);
   result.segment_of_point = std::move(step1.segmentation.segment_of_point);
   result.segment_is_large = g_all.is_large;

@@ -40,7 +40,8 @@ bool plane_of(const PlaneFit& fit, Eigen::Vector3d& n, double& d) {
 
 void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
                      const FirstOrderSegmentation& step1, const SegmentGraph& g_all,
-                     const RefinementParameters& parameters, std::vector<Vec3>& positions) {
+                     const RefinementParameters& parameters, std::vector<Vec3>& positions,
+                     std::vector<float>* crease_angles) {
   if (positions.size() != graph.slot_count())
     throw InvalidInput("refine_vertices: one position per graph vertex slot is needed");
   if (parameters.rings < 1) throw InvalidInput("refine_vertices: rings must be >= 1");
@@ -61,6 +62,11 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     for (Index p = 0; p < points.size(); ++p) members[fill[segment_of[p]]++] = p;
   }
 
+  // The two-scale crease test: a bend is no crease, however much its normals turn.
+  std::vector<float> angles;
+  if (parameters.two_scale_crease_test || crease_angles)
+    angles = measure_crease_angles(graph, points, step1, g_all.is_large, parameters.crease_test);
+
   const double min_sin = std::sin(parameters.min_plane_angle_degrees * M_PI / 180.0);
   const double min_crease_cos = std::cos(parameters.min_crease_angle_degrees * M_PI / 180.0);
   std::vector<Index> shallow;
@@ -69,6 +75,11 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
   std::vector<PlaneFit> fits;
   for (Index v : graph.vertices()) {
     if (v >= segment_count || g_all.is_large[v]) continue;
+    if (parameters.two_scale_crease_test && !std::isnan(angles[v]) &&
+        angles[v] < parameters.min_crease_angle_degrees) {
+      shallow.push_back(v);
+      continue;
+    }
     // Breadth-first over the 1-rings from the segment's points.
     frontier.assign(members.begin() + first[v], members.begin() + first[v + 1]);
     for (Index p : frontier) seen[p] = v;
@@ -154,6 +165,7 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     positions[v] = Vec3(float(y[0]), float(y[1]), float(y[2]));
   }
   for (Index v : shallow) graph.remove_vertex(v);
+  if (crease_angles) crease_angles->swap(angles);
 }
 
 }  // namespace featurelines

@@ -85,6 +85,17 @@ struct GraphParameters {
   /// Step 7: line vertices where the two smooth patches around them meet at less than this
   /// angle (degrees, between their normals) are dropped as lying on no sharp crease.
   double min_crease_angle_degrees = 21.0;
+  /// Ours (issue 11), in step 7: a vertex stays only where the surface has a crease, a
+  /// jump of the normal, not where it bends smoothly: the two sides are fitted within r
+  /// and 2r, and the angle extrapolated to scale 0 (crease_test.h) must reach
+  /// min_crease_angle_degrees. A bend of radius R turns by about r/R and twice that
+  /// within 2r: its extrapolated angle is 0. false gives the single-scale test alone.
+  bool two_scale_crease_test = true;
+  /// The inner scale r of the crease test in local sample spacings (2r is the outer); 0
+  /// means automatic, following the normals' neighbourhood: 2 on clean clouds (1-ring
+  /// normals), 4 with k-nearest normals, 5 with 2k-nearest (the noisiest clouds). A fillet whose arc is shorter than about
+  /// 2r looks like a crease; creases closer than about 2r to each other disturb the outer fit.
+  double crease_test_scale = 0;
 };
 
 /// All parameters of Algorithm 1.

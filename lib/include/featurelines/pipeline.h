@@ -58,6 +58,9 @@ std::string format_table1(const Report& report);
 /// Table 2 (time per step) as aligned text.
 std::string format_table2(const Report& report);
 
+/// Name of the float vertex property of Result::lines holding the crease angle (degrees).
+constexpr const char* kCreaseAngleProperty = "v:crease_angle";
+
 /// The segment id of a line vertex that represents no segment.
 constexpr Index kNoSegment = ~Index(0);
 
@@ -67,6 +70,11 @@ struct Result {
   LineMesh lines;
   /// Segment id of each vertex of `lines`; kNoSegment for a corner made by close_gaps.
   std::vector<Index> line_vertex_segment;
+  /// The crease angle (degrees) measured at each vertex of `lines` by the two-scale crease
+  /// test (crease_test.h): the angle of the normal jump, 0-180. A vertex where nothing
+  /// could be measured (a corner made by close_gaps) has the mean of its neighbours'.
+  /// The same values are the vertex property kCreaseAngleProperty of `lines`.
+  std::vector<float> line_vertex_crease_angle;
   /// Per input point: the estimated unit normal (unoriented) and its segment id.
   std::vector<Vec3> normals;
   std::vector<Index> segment_of_point;

@@ -6,6 +6,7 @@
 // planes meet: each vertex is moved to the nearest point of that intersection line.
 #pragma once
 
+#include "featurelines/crease_test.h"
 #include "featurelines/feature_graph.h"
 #include "featurelines/segment_graph.h"
 #include "featurelines/segmentation.h"
@@ -26,15 +27,21 @@ struct RefinementParameters {
   /// Vertices whose two planes meet at less than this angle (degrees) lie on no crease the
   /// user asked for: they are removed from the graph. 0 keeps every vertex.
   double min_crease_angle_degrees = 0.0;
+  /// Ours (issue 11): also remove the vertices whose two-scale crease angle
+  /// (crease_test.h) is below min_crease_angle_degrees: a smooth bend, not a crease.
+  bool two_scale_crease_test = false;
+  CreaseTestParameters crease_test;
 };
 
 /// Moves each vertex of `graph` that is a segment (index < g_all.vertex_count()) onto the
 /// intersection line of the planes of the two large segments with the most points in its
 /// neighbourhood. Other vertices and vertices without two such planes stay. Positions are
 /// indexed by graph slot. Vertices on too shallow a crease are removed from `graph`.
-/// Deterministic.
+/// `crease_angles`, if given, receives the two-scale crease angle per slot (NaN where none
+/// was measured). Deterministic.
 void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
                      const FirstOrderSegmentation& step1, const SegmentGraph& g_all,
-                     const RefinementParameters& parameters, std::vector<Vec3>& positions);
+                     const RefinementParameters& parameters, std::vector<Vec3>& positions,
+                     std::vector<float>* crease_angles = nullptr);
 
 }  // namespace featurelines
