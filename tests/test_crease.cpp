@@ -177,13 +177,18 @@ TEST_CASE("every line vertex carries its crease angle, in the result and on the 
   OpenMesh::VPropHandleT<float> property;
   REQUIRE(r.lines.get_property_handle(property, kCreaseAngleProperty));
   double sum = 0;
+  std::size_t shallow = 0;
   for (auto v : r.lines.vertices()) {
     const float a = r.line_vertex_crease_angle[std::size_t(v.idx())];
     CHECK(r.lines.property(property, v) == a);
-    CHECK(a >= 21);  // the threshold: shallower vertices are gone
+    CHECK(a >= 0);
     CHECK(a <= 180);
+    shallow += a < 21 ? 1 : 0;
     sum += a;
   }
+  // Below the threshold only the lone vertices kept between two clear creases (a corner's
+  // third face in the outer fit).
+  CHECK(shallow <= r.lines.n_vertices() / 10);
   // The cube's edges are right angles.
   CHECK(sum / r.lines.n_vertices() == Approx(90).margin(12));
 }

@@ -67,6 +67,11 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
   if (parameters.two_scale_crease_test || crease_angles)
     angles = measure_crease_angles(graph, points, step1, g_all.is_large, parameters.crease_test);
 
+  const auto bend = [&](Index v) {
+    return v < angles.size() && !std::isnan(angles[v]) &&
+           angles[v] < parameters.min_crease_angle_degrees;
+  };
+
   const double min_sin = std::sin(parameters.min_plane_angle_degrees * M_PI / 180.0);
   const double min_crease_cos = std::cos(parameters.min_crease_angle_degrees * M_PI / 180.0);
   std::vector<Index> shallow;
@@ -75,10 +80,17 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
   std::vector<PlaneFit> fits;
   for (Index v : graph.vertices()) {
     if (v >= segment_count || g_all.is_large[v]) continue;
-    if (parameters.two_scale_crease_test && !std::isnan(angles[v]) &&
-        angles[v] < parameters.min_crease_angle_degrees) {
-      shallow.push_back(v);
-      continue;
+    if (parameters.two_scale_crease_test && bend(v)) {
+      // A bend runs along the line: a lone failing vertex between two clear creases (twice
+      // the threshold) is a crease vertex whose outer fit saw a third surface (a corner, a
+      // nearby parallel crease). Measured: closed loops of the prismatic set 308 -> 314.
+      bool lone = graph.degree(v) >= 2;
+      for (Index w : graph.neighbors(v))
+        lone = lone && !std::isnan(angles[w]) && angles[w] >= 2 * parameters.min_crease_angle_degrees;
+      if (!lone) {
+        shallow.push_back(v);
+        continue;
+      }
     }
     // Breadth-first over the 1-rings from the segment's points.
     frontier.assign(members.begin() + first[v], members.begin() + first[v + 1]);
