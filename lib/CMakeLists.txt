@@ -25,6 +25,7 @@ add_library(featurelines
   src/grow_connect.cpp
   src/close_gaps.cpp
   src/clean_up.cpp
+  src/crease_test.cpp
   src/refine_vertices.cpp
   src/parameters.cpp
   src/pipeline.cpp

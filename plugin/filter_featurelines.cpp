@@ -295,6 +295,8 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(QAction* action, MeshDocument
     if (a < 0 || b < 0 || size_t(a) >= lines.n_vertices() || size_t(b) >= lines.n_vertices())
       return fail(action, "internal error: a line edge has an invalid vertex");
   }
+  if (result.line_vertex_crease_angle.size() != lines.n_vertices())
+    return fail(action, "internal error: the result has no crease angle for some line vertices");
   for (featurelines::Index s : result.segment_of_point)
     if (s >= result.segment_is_large.size())
       return fail(action, "internal error: a point's segment id is out of range");
@@ -311,7 +313,9 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(QAction* action, MeshDocument
   }
 
   MeshModel* out = md.addNewMesh("", kLayerName, false);
-  out->updateDataMask(MeshModel::MM_VERTCOLOR);
+  // The crease angle (degrees) of every line vertex is its quality: colour or select the
+  // lines by sharpness with MeshLab's quality filters.
+  out->updateDataMask(MeshModel::MM_VERTCOLOR | MeshModel::MM_VERTQUALITY);
   CMeshO& lm = out->cm;
   if (lines.n_vertices() > 0) {
     auto v = vcg::tri::Allocator<CMeshO>::AddVertices(lm, lines.n_vertices());
@@ -319,6 +323,7 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(QAction* action, MeshDocument
       const auto& q = lines.point(vh);
       v[vh.idx()].P() = Point3m(Scalarm(q[0]), Scalarm(q[1]), Scalarm(q[2]));
       v[vh.idx()].C() = kLineColor;
+      v[vh.idx()].Q() = CMeshO::VertexType::QualityType(result.line_vertex_crease_angle[size_t(vh.idx())]);
     }
   }
   if (lines.n_edges() > 0) {

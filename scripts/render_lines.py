@@ -137,7 +137,8 @@ def main():
     ap.add_argument("--title", default="")
     ap.add_argument("--views", type=int, default=3)
     ap.add_argument("--max-points", type=int, default=60000)
-    ap.add_argument("--lines2", default=None)
+    ap.add_argument("--lines2", "--truth", dest="lines2", default=None,
+                    help="a second set of lines (the truth, or border lines), drawn in blue")
     a = ap.parse_args()
 
     pts = read_points(a.cloud)

@@ -195,6 +195,24 @@ std::vector<ParameterDescriptor> make_table() {
        "polishing drops the line vertices. Raising it keeps only sharper edges; 0 keeps "
        "all.",
        kReal, 0, 90, false, kBasic, {}, FEATURELINES_REAL_FIELD(min_crease_angle_degrees)},
+      {"polish.two_scale_crease_test", "crease-test", "TwoScaleCreaseTest",
+       "Creases, not bends (not in the paper)", nullptr, kStep7,
+       "step 7 (ours): keep a line vertex only where the normal jumps (the two sides fitted "
+       "within r and 2r keep their angle), not where the surface bends smoothly",
+       "Tells creases from smooth bends (fillets, cylinders, freeform patches): the two "
+       "sides of each line vertex are fitted at two scales; across a crease the angle stays, "
+       "across a bend it grows with the scale. Off keeps lines along fillets and on curved "
+       "surfaces.",
+       kBoolean, 0, 1, false, kAdvanced, {},
+       FEATURELINES_WHOLE_FIELD(polish.two_scale_crease_test)},
+      {"polish.crease_test_scale", "crease-test-scale", "CreaseTestScale",
+       "Crease test scale (spacings, 0 = auto)", "X", kStep7,
+       "step 7: the inner scale r of the crease test in local sample spacings (2r is the "
+       "outer); 0 = automatic (2 on clean clouds, 4 or 5 on noisy ones), else at least 1",
+       "The inner radius of the crease test's fits, in sample spacings. Larger fits see "
+       "through more noise but merge creases that lie close together and take short fillets "
+       "for creases; 0 chooses it from the noise level.",
+       kReal, 0, 20, false, kAdvanced, {}, FEATURELINES_REAL_FIELD(polish.crease_test_scale)},
       {"threads", "threads", "Threads", "Threads (0 = all cores)", "N", kOther,
        "worker threads, 0 = all cores; the result does not depend on it",
        "Worker threads for the per-point steps; 0 uses all cores. The result does not "
@@ -327,6 +345,9 @@ void validate(const Parameters& parameters) {
     throw InvalidInput("parameter polish.max_short_cycle_edges must be in [0, 1000]");
   if (!(p.max_spike_angle_degrees >= 0 && p.max_spike_angle_degrees <= 180))
     throw InvalidInput("parameter polish.max_spike_angle_degrees must be in [0, 180]");
+  if (p.crease_test_scale != 0 && p.crease_test_scale < 1)
+    throw InvalidInput("parameter polish.crease_test_scale (--crease-test-scale) must be 0 "
+                       "(automatic) or in [1, 20] sample spacings");
 }
 
 std::string parameter_markdown_table() {

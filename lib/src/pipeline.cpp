@@ -4,6 +4,7 @@
 
 #include "featurelines/clean_up.h"
 #include "featurelines/close_gaps.h"
+#include "featurelines/crease_test.h"
 #include "featurelines/errors.h"
 #include "featurelines/feature_graph.h"
 #include "featurelines/grow_connect.h"
@@ -64,15 +65,20 @@ class StepClock {
 };
 
 LineMesh to_line_mesh(const FeatureGraph& g_clean, const std::vector<Vec3>& positions,
-                      std::size_t segment_count, std::vector<Index>* line_vertex_segment) {
+                      std::size_t segment_count, const std::vector<float>& crease_angles,
+                      Result& result) {
   LineMesh lines;
   auto segment = OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, int>(lines,
                                                                           kLineSegmentProperty);
+  auto angle =
+      OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, float>(lines, kLineCreaseAngleProperty);
   std::vector<LineMesh::VertexHandle> handle(g_clean.slot_count());
   for (Index v : g_clean.vertices()) {
     handle[v] = lines.add_vertex(positions[v]);
-    line_vertex_segment->push_back(v < segment_count ? v : kNoSegment);
     segment[handle[v]] = v < segment_count ? static_cast<int>(v) : -1;
+    angle[handle[v]] = crease_angles[v];
+    result.line_vertex_segment.push_back(v < segment_count ? v : kNoSegment);
+    result.line_vertex_crease_angle.push_back(crease_angles[v]);
   }
   for (const Edge& e : g_clean.edges()) lines.new_edge(handle[e.first], handle[e.second]);
   return lines;
@@ -167,10 +173,21 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   // chains at the corners where three creases meet, and clean up again.
   // New corner vertices get positions after the representative points.
   std::vector<Vec3> positions = g_all.representative_point;
+  CreaseTestParameters crease_test;
+  // Automatic: the scale follows the normals' own smoothing (their neighbourhood), so
+  // that the fits see the noise averaged out (measured on the curved set, issue 11).
+  crease_test.scale_spacings =
+      pp.crease_test_scale != 0 ? pp.crease_test_scale
+      : step1.normals_used == NormalEstimation::one_ring_pca ? 2.0
+      : step1.normals_neighbors > parameters.segmentation.k  ? 5.0
+                                                             : 4.0;
+  std::vector<float> crease_angles;  // per slot, degrees (crease_test.h)
   if (pp.enabled) {
     RefinementParameters refinement;
     refinement.min_crease_angle_degrees = parameters.min_crease_angle_degrees;
-    refine_vertices(graph, points, step1, g_all, refinement, positions);
+    refinement.two_scale_crease_test = pp.two_scale_crease_test;
+    refinement.crease_test = crease_test;
+    refine_vertices(graph, points, step1, g_all, refinement, positions, &crease_angles);
     graph = merge_close_vertices(std::move(graph), positions,
                                  pp.merge_radius_factor * median_edge_length(graph, positions));
     graph = break_short_cycles(std::move(graph), positions, pp.max_short_cycle_edges);
@@ -181,11 +198,14 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
     graph = slide_junctions_to_corners(std::move(graph), positions);
     graph = remove_spikes_at_junctions(std::move(graph), positions, pp.max_spike_angle_degrees);
     graph = clean_up(std::move(graph), cleaning);
+  } else {
+    crease_angles = measure_crease_angles(graph, points, step1, g_all.is_large, crease_test);
   }
+  fill_unmeasured_crease_angles(graph, crease_angles);
   report.seconds_polish = clock.next(1.0, "done");
   report.g_polished = size_of(graph);
 
-  result.lines = to_line_mesh(graph, positions, g_all.vertex_count(), &result.line_vertex_segment);
+  result.lines = to_line_mesh(graph, positions, g_all.vertex_count(), crease_angles, result);
   result.normals = std::move(step1.normals);
   result.segment_of_point = std::move(step1.segmentation.segment_of_point);
   result.segment_is_large = g_all.is_large;

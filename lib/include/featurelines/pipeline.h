@@ -75,6 +75,11 @@ struct Result {
   LineMesh lines;
   /// Segment id of each vertex of `lines`; kNoSegment for a corner made by close_gaps.
   std::vector<Index> line_vertex_segment;
+  /// The crease angle (degrees) measured at each vertex of `lines` by the two-scale crease
+  /// test (crease_test.h): the angle of the normal jump, 0-180. A vertex where nothing
+  /// could be measured (a corner made by close_gaps) has the mean of its neighbours'.
+  /// The same values are the vertex property kLineCreaseAngleProperty of `lines`.
+  std::vector<float> line_vertex_crease_angle;
   /// Per input point: the estimated unit normal (unoriented) and its segment id.
   std::vector<Vec3> normals;
   std::vector<Index> segment_of_point;

@@ -32,6 +32,18 @@ struct PolishParameters {
   /// Item 6: a degree-2 vertex near a junction whose two edges meet at less than this angle
   /// (degrees) is a spike and goes.
   double max_spike_angle_degrees = 60.0;
+  /// Item 1, ours (issue 11): a vertex stays only where the surface has a crease, a jump of
+  /// the normal, not where it bends smoothly: the two sides are fitted within r and 2r, and
+  /// the angle extrapolated to scale 0 (crease_test.h) must reach min_crease_angle_degrees.
+  /// A bend of radius R turns by about r/R and twice that within 2r: its extrapolated angle
+  /// is 0. false gives the single-scale test alone.
+  bool two_scale_crease_test = true;
+  /// The inner scale r of the crease test in local sample spacings (2r is the outer); 0
+  /// means automatic, following the normals' neighbourhood: 2 on clean clouds (1-ring
+  /// normals), 4 with k-nearest normals, 5 with 2k-nearest (the noisiest clouds). A fillet
+  /// whose arc is shorter than about 2r looks like a crease; creases closer than about 2r
+  /// to each other disturb the outer fit.
+  double crease_test_scale = 0;
 };
 
 }  // namespace featurelines
