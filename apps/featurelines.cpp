@@ -55,6 +55,11 @@ std::string usage() {
       "       or text .xyz/.txt/.pts/.csv (\"x y z\" per line and further columns:\n"
       "       normals if unit length, intensity, colours; a header may name them).\n"
       "\n"
+      "input:\n" +
+      option_text("--columns LIST",
+                  "text input only: what each column is, e.g. \"x y z nx ny nz\" or "
+                  "\"x,y,z,-,r,g,b\" (\"-\" or another name: not used; nx ny nz must be unit "
+                  "length); default: named by a header line, or detected") +
       "output:\n" +
       option_text("-o, --output FILE", "the feature lines as OBJ (v and l lines)") +
       option_text("--report", "print the paper's Table 1 (graph sizes) and Table 2 (times)") +
@@ -110,6 +115,7 @@ struct Options {
   std::string input;
   std::string output;
   std::string segments_ply;
+  std::string columns;  // the text columns, "" = detect
   bool report = false;
   bool help = false;
   bool version = false;
@@ -165,6 +171,8 @@ Options parse(int argc, char** argv) {
       o.output = next_value();
     } else if (arg == "--segments-ply") {
       o.segments_ply = next_value();
+    } else if (arg == "--columns") {
+      o.columns = next_value();
     } else {
       // A parameter of the library's table: --FLAG VALUE, or --FLAG / --no-FLAG for a
       // boolean (--FLAG=VALUE for any).
@@ -208,7 +216,9 @@ featurelines::Rgb segment_color(featurelines::Index segment) {
 }
 
 int run(const Options& o) {
-  const featurelines::PointCloud cloud = featurelines::read_point_cloud(o.input);
+  featurelines::ReadOptions read_options;
+  read_options.text_columns = o.columns;
+  const featurelines::PointCloud cloud = featurelines::read_point_cloud(o.input, read_options);
   if (o.verbosity != Verbosity::quiet)
     std::printf("read '%s': %s\n", o.input.c_str(), cloud.description.c_str());
   if (o.parameters.segmentation.normals == featurelines::NormalEstimation::input &&

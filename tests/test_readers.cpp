@@ -8,6 +8,7 @@
 #include "test_support.h"
 
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstring>
@@ -717,4 +718,34 @@ TEST_CASE("readers: the fuzzers' seeds and finds read or fail cleanly") {
     if (copy != path) fs::remove(copy);
   }
   CHECK(files >= 10);
+}
+
+TEST_CASE("readers: the program says what it read; --columns chooses the text columns") {
+  TempDir dir("test_readers");
+  // A tilted plane of 600 points with its exact unit normal in columns 4-6.
+  std::string text;
+  featurelines::testing::Random random(3);
+  const double n[3] = {-0.2 / std::sqrt(1.05), -0.1 / std::sqrt(1.05), 1 / std::sqrt(1.05)};
+  for (int i = 0; i < 600; ++i) {
+    const double x = random.uniform(), y = random.uniform();
+    text += number_text(x) + " " + number_text(y) + " " + number_text(0.2 * x + 0.1 * y) + " " +
+            number_text(n[0]) + " " + number_text(n[1]) + " " + number_text(n[2]) + "\n";
+  }
+  write_bytes(dir.file("plane.xyz"), text);
+  auto run = [&](const std::string& arguments, std::string& out) {
+    const std::string command = "timeout 120 '" + std::string(FEATURELINES_PROGRAM) + "' '" +
+                                dir.file("plane.xyz") + "' -o '" + dir.file("l.obj") + "' " +
+                                arguments + " > '" + dir.file("out.txt") + "' 2>/dev/null";
+    const int status = std::system(command.c_str());
+    out = featurelines::testing::read_bytes(dir.file("out.txt"));
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  std::string out;
+  CHECK(run("--normals input", out) == 0);
+  CHECK_THAT(out, Catch::Contains("read '") && Catch::Contains("600 points") &&
+                      Catch::Contains("normals in columns 4-6"));
+  CHECK(run("--columns 'x y z - - -' --normals input", out) == 1);  // no normals now
+  CHECK_THAT(out, Catch::Contains("not used: - - -"));
+  CHECK(run("--columns 'x,y,z,nx,ny,nz'", out) == 0);
+  CHECK_THAT(out, Catch::Contains("as chosen") && Catch::Contains("taken as normals"));
 }
