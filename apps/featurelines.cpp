@@ -60,6 +60,11 @@ std::string usage() {
       "       or text .xyz/.txt/.pts/.csv (\"x y z\" per line and further columns:\n"
       "       normals if unit length, intensity, colours; a header may name them).\n"
       "\n"
+      "input:\n" +
+      option_text("--columns LIST",
+                  "text input only: what each column is, e.g. \"x y z nx ny nz\" or "
+                  "\"x,y,z,-,r,g,b\" (\"-\" or another name: not used; nx ny nz must be unit "
+                  "length); default: named by a header line, or detected") +
       "output:\n" +
       option_text("-o, --output FILE",
                   "the feature lines, in the format of the extension: .obj (one l record per "
@@ -124,6 +129,7 @@ struct Options {
   std::string segments_ply;
   std::string report_json;
   std::string output_format;
+  std::string columns;  // the text columns, "" = detect
   bool report = false;
   bool help = false;
   bool version = false;
@@ -185,6 +191,8 @@ Options parse(int argc, char** argv) {
       o.output_format = next_value();
       if (o.output_format != "obj" && o.output_format != "ply" && o.output_format != "dxf")
         throw UsageError{"--output-format expects obj, ply or dxf, got '" + o.output_format + "'"};
+    } else if (arg == "--columns") {
+      o.columns = next_value();
     } else {
       // A parameter of the library's table: --FLAG VALUE, or --FLAG / --no-FLAG for a
       // boolean (--FLAG=VALUE for any).
@@ -268,7 +276,9 @@ int run(const Options& o) {
   std::string text;
   FILE* const text_stream = to_stdout ? stderr : stdout;
 
-  const featurelines::PointCloud cloud = featurelines::read_point_cloud(o.input);
+  featurelines::ReadOptions read_options;
+  read_options.text_columns = o.columns;
+  const featurelines::PointCloud cloud = featurelines::read_point_cloud(o.input, read_options);
   if (o.verbosity != Verbosity::quiet)
     std::fprintf(text_stream, "read '%s': %s\n", o.input.c_str(), cloud.description.c_str());
   if (o.parameters.segmentation.normals == featurelines::NormalEstimation::input &&
