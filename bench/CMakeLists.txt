@@ -3,7 +3,7 @@
 # them explicitly.
 find_package(CGAL QUIET)
 
-set(featurelines_quality_sources quality.cpp cases.cpp scoring.cpp pca_peer.cpp)
+set(featurelines_quality_sources quality.cpp cases.cpp degrade.cpp scoring.cpp pca_peer.cpp)
 if(CGAL_FOUND)
   list(APPEND featurelines_quality_sources vcm_peer.cpp)  # the one CGAL translation unit
 else()

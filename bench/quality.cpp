@@ -8,6 +8,7 @@
 // the thresholds swept on it. Afterwards, per peer: its documented example setting, its best
 // single setting over all clouds of the run, and its best setting per cloud (an oracle).
 #include "cases.h"
+#include "degrade.h"
 #include "peers.h"
 #include "scoring.h"
 
@@ -78,6 +79,9 @@ struct Options {
   std::string label;
   fl::Parameters params;
   std::vector<std::string> param_changes;                 // as given, for the report
+  bool degradations = false;                              // the scan suite (issue 12)
+  std::vector<bench::Degradation> degradation_classes = bench::all_degradations();
+  bool real_scans = false;                                // the truth-free checks
 };
 
 const char* kUsage = R"(usage: featurelines_quality [options]
@@ -94,6 +98,14 @@ const char* kUsage = R"(usage: featurelines_quality [options]
   --data DIR          the shared models (default: the FEATURELINES_DATA_DIR of the build)
   --label TEXT        a tag written into every CSV row (for scripted sweeps)
   --list              list the cases and exit
+  --degradations [C]  instead of the suite above: the scanner degradations (bench/degrade.h)
+                      density8:1, holes, stripes, outliers1%, mix+noise (C: a comma list;
+                      default all) of --cases (default cube, stepped_block, fandisk, block,
+                      chamfer_cube, abc6) at --size points; ours, and VCM and PCA at their
+                      example settings; writes DIR/degradations.md and .csv with --out
+  --real-scans        instead: the truth-free checks on the two real scans of --data
+                      (bridges, border lines, open ends, rotation invariance); writes
+                      DIR/real_scans.md with --out, our lines to --lines-dir
  Our parameters (defaults: those of featurelines/parameters.h), the flags of the
  featurelines program, as "--key value", "--key=value" or inside --params:
   --params "k=15,alpha=10,..."   keys as below without "--", comma- or space-separated
@@ -167,6 +179,24 @@ Options parse(int argc, char** argv) {
     } else if (a == "--list") {
       for (const auto& n : bench::all_case_names()) std::cout << n << "\n";
       std::exit(0);
+    } else if (a == "--degradations") {
+      o.degradations = true;
+      if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) {
+        o.degradation_classes.clear();
+        for (const auto& name : split(argv[++i], ",")) {
+          bool found = false;
+          for (auto d : bench::all_degradations())
+            if (name == bench::degradation_name(d) ||
+                std::string(bench::degradation_name(d)).rfind(name, 0) == 0) {
+              o.degradation_classes.push_back(d);
+              found = true;
+              break;
+            }
+          if (!found) throw std::invalid_argument("unknown degradation '" + name + "'");
+        }
+      }
+    } else if (a == "--real-scans") {
+      o.real_scans = true;
     } else if (a == "--cases") {
       o.cases = split(need(i), ",");
     } else if (a == "--noise") {
@@ -516,6 +546,233 @@ double mean_of(const std::vector<const CloudResult*>& set, F f) {
   return s / set.size();
 }
 
+// ---------------------------------------------------------------------------------------
+// Issue 12: scanner degradations of the models with truth, and truth-free checks of the
+// real scans. Peers at their example settings only (what a user would run).
+
+struct ScanRun {
+  std::string case_name, degradation;
+  std::size_t points = 0, outliers = 0;
+  double spacing = 0;
+  tools::Score ours, vcm, pca;
+  double ours_seconds = 0, rotation_f1 = 0;
+  std::size_t ours_vertices = 0, rotated_vertices = 0;
+  bench::TruthFreeChecks checks;
+  std::string error;
+};
+
+// Ours on the cloud and on its rigidly moved copy: the lines of the moved copy, moved
+// back, against the first lines (F1 at tau).
+double rotation_agreement(const std::vector<fl::Vec3>& points, const fl::Parameters& params,
+                          const fl::LineMesh& lines, double tau, std::size_t* moved_vertices) {
+  const bench::RigidMotion motion = bench::make_rigid_motion(points);
+  std::vector<fl::Vec3> moved(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) moved[i] = motion.apply(points[i]);
+  fl::Result r = fl::extract_feature_lines(moved, params);
+  for (auto v : r.lines.vertices()) r.lines.set_point(v, motion.invert(r.lines.point(v)));
+  *moved_vertices = r.lines.n_vertices();
+  return std::min(bench::lines_agreement(r.lines, lines, tau),
+                  bench::lines_agreement(lines, r.lines, tau));
+}
+
+int run_degradations(const Options& o) {
+  const auto t_start = Clock::now();
+  std::vector<std::string> names = o.cases;
+  if (names.empty()) names = {"cube", "stepped_block", "fandisk", "block", "chamfer_cube", "abc6"};
+  std::vector<bench::Case> cases;
+  VcmGrid vg;
+  try {
+    cases = bench::make_cases(names, o.data, o.size);
+    if (o.vcm) vg = make_vcm_grid(o.data);
+  } catch (const std::exception& e) {
+    std::cerr << "featurelines_quality: " << e.what() << "\n";
+    return 1;
+  }
+  PcaGrid pg;
+  std::vector<ScanRun> runs;
+  for (const auto& c : cases) {
+    if (c.mesh.triangles.empty()) {
+      std::cerr << "skipping " << c.name << ": a given cloud, no surface to degrade\n";
+      continue;
+    }
+    for (auto d : o.degradation_classes) {
+      const auto t0 = Clock::now();
+      const std::uint64_t seed = 0x9E3779B97F4A7C15ull * (std::uint64_t(d) + 1) ^
+                                 std::hash<std::string>()(c.name);
+      const bench::DegradedCloud cloud = bench::degrade(c.mesh, c.truth, o.size, d, seed);
+      ScanRun r;
+      r.case_name = c.name;
+      r.degradation = bench::degradation_name(d);
+      r.points = cloud.points.size();
+      r.outliers = cloud.outlier_count;
+      r.spacing = cloud.spacing;
+      const double tau = 2 * cloud.spacing;
+      try {
+        const auto t1 = Clock::now();
+        const fl::Result res = fl::extract_feature_lines(cloud.points, o.params);
+        r.ours_seconds = since(t1);
+        r.ours = tools::score_lines(res.lines, cloud.truth, tau);
+        r.ours_vertices = res.lines.n_vertices();
+        r.checks = bench::check_without_truth(cloud.points, res.lines);
+        r.rotation_f1 = rotation_agreement(cloud.points, o.params, res.lines, tau, &r.rotated_vertices);
+        if (!o.lines_dir.empty()) {
+          std::filesystem::create_directories(o.lines_dir);
+          fl::write_lines_obj(o.lines_dir + "/" + c.name + "_" + r.degradation + ".obj", res.lines);
+        }
+      } catch (const std::exception& e) {
+        r.error = e.what();
+      }
+      if (o.vcm) {
+        double t = 0;
+        const auto base = bench::vcm::offset(cloud.points, vg.example_a * cloud.spacing, t);
+        const auto cov = bench::vcm::convolve(cloud.points, base, vg.example_b * cloud.spacing, t);
+        const auto ratio = bench::vcm::edge_ratio(cov, t);
+        r.vcm = tools::score_points(bench::points_above(cloud.points, ratio, vg.example_threshold, true), cloud.truth, tau);
+      }
+      if (o.pca) {
+        double t = 0;
+        const auto sigma = bench::surface_variation(cloud.points, pg.example_k, t);
+        r.pca = tools::score_points(bench::points_above(cloud.points, sigma, pg.example_threshold, false), cloud.truth, tau);
+      }
+      std::cerr << c.name << " " << r.degradation << " N=" << r.points << ": ours F1 "
+                << fixed(r.ours.f1) << " (P " << fixed(r.ours.precision) << " R " << fixed(r.ours.recall)
+                << "), VCM " << fixed(r.vcm.f1) << ", PCA " << fixed(r.pca.f1) << ", rotation F1 "
+                << fixed(r.rotation_f1) << ", bridges " << r.checks.bridges << " "
+                << r.error << " [" << fixed(since(t0), 1) << " s]\n";
+      runs.push_back(r);
+    }
+  }
+  if (runs.empty()) return 1;
+
+  std::ostringstream summary, per, csv;
+  summary << "| degradation | clouds | ours F1 | ours P | ours R | VCM example F1 | PCA example F1 | ours bridges | rotation F1 (min) |\n"
+             "|---|---|---|---|---|---|---|---|---|\n";
+  double all_ours = 0, all_vcm = 0, all_pca = 0, min_class = 1;
+  bool above_peers = true;
+  for (auto d : o.degradation_classes) {
+    const std::string name = bench::degradation_name(d);
+    double f = 0, p = 0, rc = 0, v = 0, q = 0, rot = 1;
+    std::size_t n = 0, bridges = 0;
+    for (const auto& r : runs)
+      if (r.degradation == name) {
+        f += r.ours.f1; p += r.ours.precision; rc += r.ours.recall; v += r.vcm.f1; q += r.pca.f1;
+        rot = std::min(rot, r.rotation_f1);
+        bridges += r.checks.bridges;
+        ++n;
+      }
+    if (n == 0) continue;
+    summary << "| " << name << " | " << n << " | " << fixed(f / n) << " | " << fixed(p / n) << " | "
+            << fixed(rc / n) << " | " << (o.vcm ? fixed(v / n) : "-") << " | " << (o.pca ? fixed(q / n) : "-")
+            << " | " << bridges << " | " << fixed(rot) << " |\n";
+    min_class = std::min(min_class, f / n);
+    if ((o.vcm && f <= v) || (o.pca && f <= q)) above_peers = false;
+  }
+  for (const auto& r : runs) {
+    all_ours += r.ours.f1;
+    all_vcm += r.vcm.f1;
+    all_pca += r.pca.f1;
+  }
+  const double m = all_ours / runs.size();
+  summary << "| all | " << runs.size() << " | **" << fixed(m) << "** | | | "
+          << (o.vcm ? fixed(all_vcm / runs.size()) : "-") << " | " << (o.pca ? fixed(all_pca / runs.size()) : "-")
+          << " | | |\n";
+  std::ostringstream targets;
+  targets << "- mean F1 >= 0.92: " << fixed(m) << (m >= 0.92 ? " PASS" : " FAIL") << "\n"
+          << "- every class >= 0.88: worst " << fixed(min_class) << (min_class >= 0.88 ? " PASS" : " FAIL") << "\n"
+          << "- every class above both peers: " << (above_peers ? "PASS" : "FAIL") << "\n";
+  csv << "case,degradation,points,outliers,spacing,ours_p,ours_r,ours_f1,vcm_f1,pca_f1,ours_vertices,"
+         "open_ends,bridges,border_length,rotation_f1,rotated_vertices,seconds,error\n";
+  per << "| case | degradation | points | ours P | ours R | ours F1 | VCM F1 | PCA F1 | vertices | open ends | bridges | rotation F1 | time (s) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : runs) {
+    per << "| " << r.case_name << " | " << r.degradation << " | " << r.points << " | " << fixed(r.ours.precision)
+        << " | " << fixed(r.ours.recall) << " | " << fixed(r.ours.f1) << " | " << fixed(r.vcm.f1) << " | "
+        << fixed(r.pca.f1) << " | " << r.ours_vertices << " | " << r.checks.open_ends << " | "
+        << r.checks.bridges << " | " << fixed(r.rotation_f1) << " | " << fixed(r.ours_seconds, 2) << " |\n";
+    csv << r.case_name << "," << r.degradation << "," << r.points << "," << r.outliers << "," << r.spacing << ","
+        << r.ours.precision << "," << r.ours.recall << "," << r.ours.f1 << "," << r.vcm.f1 << "," << r.pca.f1 << ","
+        << r.ours_vertices << "," << r.checks.open_ends << "," << r.checks.bridges << "," << r.checks.border_length
+        << "," << r.rotation_f1 << "," << r.rotated_vertices << "," << r.ours_seconds << ",\"" << r.error << "\"\n";
+  }
+  std::ostringstream md;
+  md << "# Scanner degradations (issue 12)\n\nWritten by `bench/run_quality.sh --degradations --out "
+        "bench/results` (bench/degrade.cpp). " << runs.size() << " clouds, " << std::fixed
+     << std::setprecision(0) << since(t_start) << " s.\n\n" << std::defaultfloat
+     << "- Each mesh is oversampled uniformly by area (seeded) and thinned as a scanner would "
+        "sample it, to about " << o.size << " points: **density8:1** (density falling 8:1 "
+        "along an oblique direction), **holes** (6 balls of radius 6% of the diagonal removed), "
+        "**stripes** (slabs 0.25 spacings wide every 2.5 spacings along an oblique direction: "
+        "dense lines with gaps of 2.25 spacings), **outliers1%** (1% of the points uniform in "
+        "the bounding box), **mix+noise** (all four, and Gaussian noise of 0.1% of the diagonal).\n"
+     << "- Truth: the mesh's, clipped to where a surface point lies within 3 spacings (the holes "
+        "take their creases with them). tau = 2 spacings, spacing = sqrt(area / surface points).\n"
+     << "- Ours: " << describe(o.params) << (o.param_changes.empty() ? " (the defaults)" : " (changed)")
+     << ". VCM: CGAL's edges_example setting (R = " << fixed(vg.example_a, 2) << " s, r = "
+     << fixed(vg.example_b, 2) << " s, threshold 0.16). PCA: k = 16, sigma > 0.05.\n"
+     << "- Bridges: line edges longer than 4 local spacings or passing farther than 2 local "
+        "spacings from every point. Rotation F1: our lines on a rotated (37 degrees about "
+        "(1,2,3)) and translated (3 diagonals) copy, moved back, against our lines on the "
+        "cloud, the smaller of the two directions, tau = 2 spacings.\n\n"
+     << "## Summary: mean F1 per degradation\n\n" << summary.str() << "\n## Targets\n\n"
+     << targets.str() << "\n## Per cloud\n\n" << per.str();
+  std::cout << summary.str() << "\n" << targets.str();
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    std::ofstream(o.out + "/degradations.md") << md.str();
+    std::ofstream(o.out + "/degradations.csv") << csv.str();
+    std::cerr << "wrote " << o.out << "/degradations.md, degradations.csv\n";
+  }
+  return 0;
+}
+
+int run_real_scans(const Options& o) {
+  const char* files[] = {"kinect_boxes_mosd_test5.ply", "laser_facade_pcl.ply"};
+  std::ostringstream table;
+  table << "| scan | points | line vertices | edges | open ends | bridges | longest edge (local spacings) "
+           "| line length (spacings) | within 2 spacings of the border | rotation F1 | vertices rotated | time (s) |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const char* f : files) {
+    try {
+      const fl::PointCloud cloud = fl::read_point_cloud(o.data + "/" + f);
+      const auto t0 = Clock::now();
+      const fl::Result res = fl::extract_feature_lines(cloud.points, o.params);
+      const double seconds = since(t0);
+      const bench::TruthFreeChecks c = bench::check_without_truth(cloud.points, res.lines);
+      std::size_t moved = 0;
+      const double rot = rotation_agreement(cloud.points, o.params, res.lines, 2 * c.median_spacing, &moved);
+      if (!o.lines_dir.empty()) {
+        std::filesystem::create_directories(o.lines_dir);
+        fl::write_lines_obj(o.lines_dir + "/" + std::string(f).substr(0, std::string(f).size() - 4) + ".obj", res.lines);
+      }
+      table << "| " << f << " | " << cloud.points.size() << " | " << c.line_vertices << " | " << c.line_edges
+            << " | " << c.open_ends << " | " << c.bridges << " | " << fixed(c.longest_edge_spacings, 1) << " | "
+            << fixed(c.line_length, 0) << " | " << fixed(c.border_length, 0) << " (" 
+            << fixed(c.line_length > 0 ? 100 * c.border_length / c.line_length : 0, 1) << "%) | " << fixed(rot)
+            << " | " << moved << " | " << fixed(seconds, 2) << " |\n";
+      std::cerr << f << ": " << fl::format_table1(res.report);
+    } catch (const std::exception& e) {
+      std::cerr << "featurelines_quality: " << f << ": " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::ostringstream md;
+  md << "# Real scans, truth-free checks (issue 12)\n\nWritten by `bench/run_quality.sh --real-scans "
+        "--out bench/results`. Ours: " << describe(o.params)
+     << (o.param_changes.empty() ? " (the defaults)" : " (changed)") << ".\n\n"
+     << "Local spacing: r_8 sqrt(pi / 8), r_8 the distance to the 8th nearest neighbour. Bridge: "
+        "an edge longer than 4 local spacings or passing farther than 2 local spacings from every "
+        "point. Border points: the 16 nearest neighbours, projected into their plane, leave an "
+        "angular gap over 100 degrees. Rotation F1: as in degradations.md, tau = 2 median "
+        "spacings. Lengths in median local spacings.\n\n" << table.str();
+  std::cout << table.str();
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    std::ofstream(o.out + "/real_scans.md") << md.str();
+    std::cerr << "wrote " << o.out << "/real_scans.md\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -531,6 +788,8 @@ int main(int argc, char** argv) {
                  "peer is skipped\n";
     o.vcm = false;
   }
+  if (o.degradations) return run_degradations(o);
+  if (o.real_scans) return run_real_scans(o);
   const auto t_start = Clock::now();
 
   std::vector<bench::Case> cases;
