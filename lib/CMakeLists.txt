@@ -6,6 +6,7 @@ add_library(featurelines
   src/normals.cpp
   src/region_growing.cpp
   src/segmentation.cpp
+  src/outliers.cpp
   src/peel_boundaries.cpp
   src/segment_graph.cpp
   src/feature_graph.cpp

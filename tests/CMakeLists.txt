@@ -15,6 +15,7 @@ set(FEATURELINES_TESTS
   test_clean_up
   test_polish
   test_peel
+  test_outliers
   test_pipeline
   test_io
   test_tools

@@ -19,6 +19,7 @@
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -105,10 +106,11 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
       segment_point_cloud(points, parameters.segmentation, input_normals, step1_progress);
   report.seconds_segmentation = clock.next(0.70, "G_all");
   report.noise_level = step1.noise_level;
+  report.spread_ratio = step1.spread_ratio;
   switch (step1.normals_used) {
     case NormalEstimation::one_ring_pca: report.normals = "1-ring PCA"; break;
     case NormalEstimation::knn_pca:
-      report.normals = step1.normals_neighbors > parameters.segmentation.k ? "2k-nearest PCA"
+      report.normals = step1.normals_neighbors > step1.k_used ? "2k-nearest PCA"
                                                                            : "k-nearest PCA";
       break;
     default: report.normals = "input normals"; break;
@@ -116,9 +118,15 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
 
   // The small/large threshold is that of the segmentation itself: peeling adds many
   // one-point segments, which must not lower the mean size the paper's heuristic takes.
-  const int large_segment_size = gp.large_segment_size != 0
-                                     ? gp.large_segment_size
-                                     : int(mean_segment_size(step1.segmentation));
+  // The outliers' one-point segments are no segments of the surface: not in the mean.
+  report.outlier_count = step1.outlier_count;
+  const std::size_t surface_segments = step1.segmentation.segment_count() - step1.outlier_count;
+  const std::size_t surface_points = points.size() - step1.outlier_count;
+  const int large_segment_size =
+      gp.large_segment_size != 0 ? gp.large_segment_size
+      : step1.outlier_count == 0 ? int(mean_segment_size(step1.segmentation))
+                                 : int((surface_points + surface_segments - 1) /
+                                       std::max<std::size_t>(1, surface_segments));
   if (parameters.segmentation.peel_crease_boundaries) {
     BoundaryPeelingParameters peeling;
     peeling.large_segment_size = Index(large_segment_size);

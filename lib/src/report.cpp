@@ -42,7 +42,11 @@ std::string format_table1(const Report& r) {
     std::snprintf(buffer, sizeof buffer, " (measured noise level %.3f)\n", r.noise_level);
     noise = buffer;
   }
-  return header + row("Edges", edges) + row("Vertices", vertices) + normals + noise +
+  char outliers[120] = "";
+  if (r.outlier_count > 0)
+    std::snprintf(outliers, sizeof outliers, "outliers set aside: %zu points off the surface\n",
+                  r.outlier_count);
+  return header + row("Edges", edges) + row("Vertices", vertices) + normals + noise + outliers +
          "* ours, not in the paper: step 7, vertices on the crease, parallel chains merged, gaps "
          "closed, corners joined\n";
 }

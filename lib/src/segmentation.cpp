@@ -3,6 +3,7 @@
 #include "featurelines/segmentation.h"
 
 #include "featurelines/errors.h"
+#include "featurelines/outliers.h"
 
 #include "angle_checks.h"
 #include "large_buffers.h"
@@ -113,6 +114,34 @@ double median_residual(const std::vector<Vec3>& points, const IndexLists& k_neig
   return *middle;
 }
 
+/// How evenly the k nearest neighbours spread around a point in its tangent plane: the
+/// square root of the middle over the largest eigenvalue of their covariance (1 for an
+/// even disc, near 0 for neighbours along one scan line), the median over the same sample
+/// points as the noise level.
+double median_spread_ratio(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
+                           const Index* position) {
+  const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
+  std::vector<double> ratio(samples, -1.0);
+#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::kParallelMinimum / 16)
+  for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
+    const std::size_t input = std::size_t(s) * kNoiseSampleStride;
+    const Index at = position ? position[input] : Index(input);
+    if (k_neighbors[at].size() < 3) continue;
+    detail::CovarianceAccumulator accumulator(points[at]);
+    accumulator.add(points[at]);
+    for (Index j : k_neighbors[at]) accumulator.add(points[j]);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(accumulator.covariance(), Eigen::EigenvaluesOnly);
+    const double largest = eigen.eigenvalues()[2];
+    if (largest > 0) ratio[std::size_t(s)] = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest);
+  }
+  ratio.erase(std::remove_if(ratio.begin(), ratio.end(), [](double r) { return r < 0; }), ratio.end());
+  if (ratio.empty()) return 1.0;
+  auto middle = ratio.begin() + ratio.size() / 2;
+  std::nth_element(ratio.begin(), middle, ratio.end());
+  return *middle;
+}
+
 }  // namespace
 
 double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k_neighbors) {
@@ -158,8 +187,32 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   std::vector<Vec3> sorted_normals;
   {
     report(0.05, "k nearest neighbours");
-    const IndexLists k_neighbors =
+    IndexLists k_neighbors =
         detail::k_nearest_neighbors_ranked(sorted, parameters.k, order.data());
+    result.spread_ratio = median_spread_ratio(sorted, k_neighbors, position.data());
+    result.k_used = parameters.k;
+    if (parameters.adapt_to_scan_lines && result.spread_ratio < parameters.min_spread_ratio) {
+      // Ours: on scan stripes the k nearest neighbours line up along one line, their plane
+      // (and the 1-ring triangulated in it) is undetermined across it; twice as many reach
+      // the next lines (measured: degradations.md, stripes).
+      result.k_used = 2 * parameters.k;
+      if (points.size() > std::size_t(result.k_used)) {
+        k_neighbors = detail::k_nearest_neighbors_ranked(sorted, result.k_used, order.data());
+      } else {
+        result.k_used = parameters.k;
+      }
+    }
+    std::vector<char> sorted_outlier;
+    if (parameters.remove_outliers) {
+      // Ours: the points off the surface leave every neighbourhood before the 1-rings.
+      OutlierParameters outliers;
+      outliers.local_ratio = parameters.outlier_ratio;
+      sorted_outlier = find_outliers(sorted, k_neighbors, outliers);
+      for (char o : sorted_outlier) result.outlier_count += o ? 1 : 0;
+      if (result.outlier_count > 0) k_neighbors = without_outliers(k_neighbors, sorted_outlier);
+      result.is_outlier.resize(n);
+      for (std::size_t i = 0; i < n; ++i) result.is_outlier[order[i]] = sorted_outlier[i];
+    }
     report(0.40, "1-rings");
     sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data());
     report(0.70, "normals");
@@ -183,11 +236,12 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
             result.noise_level > parameters.high_noise_threshold) {
           // Very noisy: k neighbours do not average enough of it out; twice as many do
           // (measured at 0.5% noise: mean F1 0.60 with k, 0.85 with 2k).
-          result.normals_neighbors = 2 * parameters.k;
-          sorted_normals = estimate_normals(
-              sorted, detail::k_nearest_neighbors_ranked(sorted, 2 * parameters.k, order.data()));
+          result.normals_neighbors = 2 * result.k_used;
+          IndexLists wide = detail::k_nearest_neighbors_ranked(sorted, 2 * result.k_used, order.data());
+          if (result.outlier_count > 0) wide = without_outliers(wide, sorted_outlier);
+          sorted_normals = estimate_normals(sorted, wide);
         } else {
-          result.normals_neighbors = parameters.k;
+          result.normals_neighbors = result.k_used;
           sorted_normals = estimate_normals(sorted, k_neighbors);
         }
         break;

@@ -44,6 +44,20 @@ struct SegmentationParameters {
   /// between them (shallow creases), peel the boundary points into small segments
   /// (peel_boundaries.h). false gives the paper's segmentation.
   bool peel_crease_boundaries = true;
+  /// Ours (issue 12, outliers.h): points off the surface, judged from their
+  /// neighbourhoods, are set aside before the 1-rings: they are in no one's 1-ring, form
+  /// one-point segments of their own that join no graph, and never become line vertices.
+  /// false keeps them (the paper).
+  bool remove_outliers = true;
+  /// The outlier test's factor on the mean neighbour distance against the neighbours'
+  /// median of it (OutlierParameters::local_ratio).
+  double outlier_ratio = 3.0;
+  /// Ours (issue 12): when the k nearest neighbours line up along scan lines (their median
+  /// spread ratio, sqrt of the middle over the largest eigenvalue of their covariance, is
+  /// below min_spread_ratio; about 0.75 on an even sample, 0.2-0.4 on scan stripes), the
+  /// neighbourhoods are taken from 2k nearest neighbours.
+  bool adapt_to_scan_lines = true;
+  double min_spread_ratio = 0.5;
 };
 
 /// Weight of a G_all edge between two small segments in the minimum spanning tree (step 3).

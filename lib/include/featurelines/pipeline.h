@@ -33,6 +33,8 @@ struct Report {
   std::size_t large_segment_size = 0;  ///< the small/large threshold that was used
   const char* normals = "";            ///< the normal estimation used ("1-ring PCA", ...)
   double noise_level = 0;              ///< measured when the normals were chosen automatically
+  std::size_t outlier_count = 0;       ///< points set aside as off the surface (outliers.h)
+  double spread_ratio = 1;             ///< how evenly the neighbours spread (1: even)
   // Table 1.
   GraphSize g_all;
   GraphSize g_large_neighbors;

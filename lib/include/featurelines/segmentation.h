@@ -53,6 +53,14 @@ struct FirstOrderSegmentation {
   NormalEstimation normals_used = NormalEstimation::one_ring_pca;  ///< automatic resolved
   double noise_level = 0;  ///< estimate_noise_level (computed for automatic only)
   int normals_neighbors = 0;  ///< neighbours of the k-nearest PCA normals, if used
+  /// Per input point, 1 if set aside as an outlier (empty when remove_outliers is off).
+  /// An outlier has an empty 1-ring and a one-point segment of its own.
+  std::vector<char> is_outlier;
+  std::size_t outlier_count = 0;
+  /// Median spread ratio of the k nearest neighbours (1: even; small: scan lines).
+  double spread_ratio = 1.0;
+  /// The k of the neighbourhoods used (2k on scan lines, see adapt_to_scan_lines).
+  int k_used = 0;
   Segmentation segmentation;
 };
 
