@@ -551,12 +551,12 @@ double mean_of(const std::vector<const CloudResult*>& set, F f) {
 // real scans. Peers at their example settings only (what a user would run).
 
 struct ScanRun {
-  std::string case_name, degradation;
+  std::string case_name, degradation, normals;
   std::size_t points = 0, outliers = 0;
   double spacing = 0;
   tools::Score ours, vcm, pca;
   double ours_seconds = 0, rotation_f1 = 0;
-  std::size_t ours_vertices = 0, rotated_vertices = 0;
+  std::size_t ours_vertices = 0, rotated_vertices = 0, ours_outliers_found = 0;
   bench::TruthFreeChecks checks;
   std::string error;
 };
@@ -613,6 +613,8 @@ int run_degradations(const Options& o) {
         r.ours_seconds = since(t1);
         r.ours = tools::score_lines(res.lines, cloud.truth, tau);
         r.ours_vertices = res.lines.n_vertices();
+        r.ours_outliers_found = res.report.outlier_count;
+        r.normals = std::string(res.report.normals) + " noise " + fixed(res.report.noise_level) + " spread " + fixed(res.report.spread_ratio);
         r.checks = bench::check_without_truth(cloud.points, res.lines);
         r.rotation_f1 = rotation_agreement(cloud.points, o.params, res.lines, tau, &r.rotated_vertices);
         if (!o.lines_dir.empty()) {
@@ -637,7 +639,7 @@ int run_degradations(const Options& o) {
       std::cerr << c.name << " " << r.degradation << " N=" << r.points << ": ours F1 "
                 << fixed(r.ours.f1) << " (P " << fixed(r.ours.precision) << " R " << fixed(r.ours.recall)
                 << "), VCM " << fixed(r.vcm.f1) << ", PCA " << fixed(r.pca.f1) << ", rotation F1 "
-                << fixed(r.rotation_f1) << ", bridges " << r.checks.bridges << " "
+                << fixed(r.rotation_f1) << ", bridges " << r.checks.bridges << ", outliers " << r.outliers << "/" << r.ours_outliers_found << " " << r.normals << " "
                 << r.error << " [" << fixed(since(t0), 1) << " s]\n";
       runs.push_back(r);
     }
@@ -749,7 +751,7 @@ int run_real_scans(const Options& o) {
             << fixed(c.line_length, 0) << " | " << fixed(c.border_length, 0) << " (" 
             << fixed(c.line_length > 0 ? 100 * c.border_length / c.line_length : 0, 1) << "%) | " << fixed(rot)
             << " | " << moved << " | " << fixed(seconds, 2) << " |\n";
-      std::cerr << f << ": " << fl::format_table1(res.report);
+      std::cerr << f << ": " << fl::format_table1(res.report) << " spread " << res.report.spread_ratio << "\n";
     } catch (const std::exception& e) {
       std::cerr << "featurelines_quality: " << f << ": " << e.what() << "\n";
       return 1;

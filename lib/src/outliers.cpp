@@ -47,8 +47,10 @@ std::vector<char> find_outliers(const std::vector<Vec3>& points, const IndexList
       if (nb.empty()) continue;
       around.clear();
       for (Index j : nb) around.push_back(spread[j]);
-      std::nth_element(around.begin(), around.begin() + around.size() / 2, around.end());
-      const double local = around[around.size() / 2];
+      // The lower quartile: a stray point with a few surface points among its neighbours
+      // compares itself with them, not with other stray points.
+      std::nth_element(around.begin(), around.begin() + around.size() / 4, around.end());
+      const double local = around[around.size() / 4];
       const double s = spread[std::size_t(i)];
       if (s > parameters.local_ratio * local || s > parameters.global_ratio * global) {
         outlier[std::size_t(i)] = 1;

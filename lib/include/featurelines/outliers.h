@@ -13,15 +13,15 @@ namespace featurelines {
 
 struct OutlierParameters {
   /// A point is an outlier when the mean distance to its k nearest neighbours exceeds
-  /// this factor times the median of the same distance over those neighbours (it stands
-  /// apart from the surface they sample).
+  /// this factor times the lower quartile of the same distance over those neighbours (it
+  /// stands apart from the surface they sample).
   double local_ratio = 3.0;
   /// ... or exceeds this factor times the median of that distance over the whole cloud
   /// (a group of stray points far from the surface, whose neighbours are each other).
-  double global_ratio = 8.0;
+  double global_ratio = 5.0;
   /// ... or lies farther than this factor times that median from the least-squares plane
   /// of its neighbours (a stray point near the surface).
-  double plane_ratio = 1.5;
+  double plane_ratio = 1.2;
 };
 
 /// Per point: 1 for an outlier, 0 for a surface point. `k_neighbors` are the k nearest
