@@ -122,6 +122,10 @@ std::string usage() {
          "                             meet at less than DEG degrees; 0 = keep all (" +
          number(graph.min_crease_angle_degrees) +
          ")\n"
+         "scans (ours, issue 12):\n"
+         "  --keep-outliers            keep the points off the surface (default: set aside)\n"
+         "  --drop-border-lines        drop line vertices on the border of the scanned region\n"
+         "  --borders FILE.obj         also write the border of the scanned region as lines\n"
          "other:\n"
          "  --threads N                worker threads, 0 = all cores (default " +
          number(static_cast<long long>(d.threads)) +
@@ -140,6 +144,7 @@ struct Options {
   std::string input;
   std::string output;
   std::string segments_ply;
+  std::string borders;  ///< --borders: the border of the scanned region as OBJ lines
   bool report = false;
   bool help = false;
   Parameters parameters;
@@ -208,13 +213,23 @@ Options parse(int argc, char** argv) {
       seg.peel_crease_boundaries = false;
       continue;
     }
+    if (arg == "--keep-outliers") {
+      if (has_inline_value) throw UsageError{"--keep-outliers takes no value"};
+      seg.remove_outliers = false;
+      continue;
+    }
+    if (arg == "--drop-border-lines") {
+      if (has_inline_value) throw UsageError{"--drop-border-lines takes no value"};
+      graph.drop_border_lines = true;
+      continue;
+    }
     if (arg == "--no-polish") {
       if (has_inline_value) throw UsageError{"--no-polish takes no value"};
       graph.polish = false;
       continue;
     }
     static const char* const value_flags[] = {
-        "-o", "--output", "--segments-ply", "--k", "--alpha", "--beta", "--normals", "--noise-threshold", "--high-noise-threshold", "--seed",
+        "-o", "--output", "--segments-ply", "--borders", "--k", "--alpha", "--beta", "--normals", "--noise-threshold", "--high-noise-threshold", "--seed",
         "--large-segment-size", "--large-neighbor-depth", "--long-branch", "--min-component",
         "--mst-weights", "--max-new-edge-factor", "--gap-closing-factor", "--min-crease-angle",
         "--threads"};
@@ -228,6 +243,9 @@ Options parse(int argc, char** argv) {
       o.output = value;
     } else if (arg == "--segments-ply") {
       o.segments_ply = value;
+    } else if (arg == "--borders") {
+      o.borders = value;
+      o.parameters.border_lines = true;
     } else if (arg == "--k") {
       seg.k = static_cast<int>(parse_integer(arg, value, 0, int_max));
     } else if (arg == "--alpha") {
@@ -279,7 +297,7 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.input.empty()) throw UsageError{"no input file"};
-  if (o.output.empty() && !o.report && o.segments_ply.empty())
+  if (o.output.empty() && !o.report && o.segments_ply.empty() && o.borders.empty())
     throw UsageError{"nothing to do: give -o FILE, --report or --segments-ply FILE"};
   return o;
 }
@@ -316,6 +334,7 @@ int run(const Options& o) {
   if (show_progress) std::fprintf(stderr, "\r%-47s\r", "");
 
   if (!o.output.empty()) featurelines::write_lines_obj(o.output, result.lines);
+  if (!o.borders.empty()) featurelines::write_lines_obj(o.borders, result.border_lines);
   if (!o.segments_ply.empty()) {
     std::vector<featurelines::Rgb> colors(cloud.points.size());
     for (std::size_t i = 0; i < colors.size(); ++i) {

@@ -614,7 +614,7 @@ int run_degradations(const Options& o) {
         r.ours = tools::score_lines(res.lines, cloud.truth, tau);
         r.ours_vertices = res.lines.n_vertices();
         r.ours_outliers_found = res.report.outlier_count;
-        r.normals = std::string(res.report.normals) + " noise " + fixed(res.report.noise_level) + " spread " + fixed(res.report.spread_ratio);
+        r.normals = std::string(res.report.normals) + " noise " + fixed(res.report.noise_level) + " spread " + fixed(res.report.spread_ratio) + " border pts " + std::to_string(res.report.border_point_count) + " dropped " + std::to_string(res.report.border_vertex_count);
         r.checks = bench::check_without_truth(cloud.points, res.lines);
         r.rotation_f1 = rotation_agreement(cloud.points, o.params, res.lines, tau, &r.rotated_vertices);
         if (!o.lines_dir.empty()) {

@@ -7,6 +7,7 @@ add_library(featurelines
   src/region_growing.cpp
   src/segmentation.cpp
   src/outliers.cpp
+  src/data_borders.cpp
   src/peel_boundaries.cpp
   src/segment_graph.cpp
   src/feature_graph.cpp

@@ -16,6 +16,7 @@ set(FEATURELINES_TESTS
   test_polish
   test_peel
   test_outliers
+  test_data_borders
   test_pipeline
   test_io
   test_tools

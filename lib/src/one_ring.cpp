@@ -56,6 +56,9 @@ struct Scratch {
   std::vector<CellVertex> cell, clipped;
   std::vector<double> f;  ///< the clip line's function at each cell vertex
   std::vector<Index> ring;
+  /// Whether the last cell reached beyond twice the farthest neighbour: the point is on the
+  /// hull of its projected neighbourhood (the border of the sampled region, data_borders.h).
+  bool on_hull = false;
 
   explicit Scratch(std::size_t k)
       // A convex cell gains at most one vertex per clip: 4 + k; the rest is a margin.
@@ -173,6 +176,7 @@ void one_ring_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors,
       cell_r2 = std::max(cell_r2, cell[m].x * cell[m].x + cell[m].y * cell[m].y);
   }
 
+  s.on_hull = cell_r2 > 4 * r2_max;
   const double short2 = kShortEdgeFraction * kShortEdgeFraction * r2_near;
   for (std::size_t m = 0; m < n; ++m) {
     const CellVertex& a = cell[m];
@@ -195,7 +199,7 @@ IndexLists one_ring_neighborhoods(const std::vector<Vec3>& points,
 
 IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points,
                                                  const IndexLists& k_neighbors,
-                                                 const Index* rank) {
+                                                 const Index* rank, std::vector<char>* on_hull) {
   const std::size_t n = points.size();
   if (k_neighbors.size() != n)
     throw InvalidInput("the neighbour lists are for " + std::to_string(k_neighbors.size()) +
@@ -216,6 +220,7 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<Index>> block_items(blocks);
   std::vector<Index> counts = detail::large_vector<Index>(n);
+  if (on_hull) on_hull->assign(n, 0);
 #pragma omp parallel if (n > std::size_t(detail::kParallelMinimum))
   {
     Scratch scratch(k_max);
@@ -229,6 +234,7 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
         one_ring_of(points, Index(i), k_neighbors[i], rank, scratch);
         items.insert(items.end(), scratch.ring.begin(), scratch.ring.end());
         counts[i] = Index(scratch.ring.size());
+        if (on_hull) (*on_hull)[i] = scratch.on_hull ? 1 : 0;
       }
     }
   }

@@ -4,6 +4,7 @@
 
 #include "featurelines/clean_up.h"
 #include "featurelines/close_gaps.h"
+#include "featurelines/data_borders.h"
 #include "featurelines/errors.h"
 #include "featurelines/feature_graph.h"
 #include "featurelines/grow_connect.h"
@@ -193,6 +194,17 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
     graph = slide_junctions_to_corners(std::move(graph), positions);
     graph = remove_spikes_at_junctions(std::move(graph), positions, 60);
     graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
+  }
+  // Ours (issue 12): the border of the scanned region is no crease.
+  if (gp.drop_border_lines || parameters.border_lines) {
+    const DataBorder border = find_data_border(step1.one_rings, step1.on_hull);
+    report.border_point_count = border.point_count;
+    if (gp.drop_border_lines) {
+      report.border_vertex_count =
+          remove_border_vertices(graph, border, step1.one_rings, step1.segmentation);
+      graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
+    }
+    if (parameters.border_lines) result.border_lines = border_line_mesh(points, border);
   }
   report.seconds_polish = clock.next(1.0, "done");
   report.g_polished = size_of(graph);

@@ -214,7 +214,10 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       for (std::size_t i = 0; i < n; ++i) result.is_outlier[order[i]] = sorted_outlier[i];
     }
     report(0.40, "1-rings");
-    sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data());
+    std::vector<char> sorted_hull;
+    sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data(), &sorted_hull);
+    result.on_hull.resize(n);
+    for (std::size_t i = 0; i < n; ++i) result.on_hull[order[i]] = sorted_hull[i];
     report(0.70, "normals");
     result.normals_used = parameters.normals;
     if (parameters.normals == NormalEstimation::automatic) {

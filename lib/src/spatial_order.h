@@ -29,9 +29,12 @@ std::vector<Index> morton_order(const std::vector<Vec3>& points);
 IndexLists k_nearest_neighbors_ranked(const std::vector<Vec3>& points, int k,
                                       const Index* rank);
 
-/// one_ring_neighborhoods, each list sorted by rank instead of by index.
+/// one_ring_neighborhoods, each list sorted by rank instead of by index. `on_hull`, if
+/// given, receives per point whether it lies on the hull of its projected neighbours (its
+/// Voronoi cell reaches beyond twice the farthest one).
 IndexLists one_ring_neighborhoods_ranked(const std::vector<Vec3>& points,
-                                         const IndexLists& k_neighbors, const Index* rank);
+                                         const IndexLists& k_neighbors, const Index* rank,
+                                         std::vector<char>* on_hull = nullptr);
 
 /// grow_regions on points stored in another order: position i holds input point rank[i]
 /// (position[rank[i]] == i), the 1-rings (sorted by rank) and normals are in storage

@@ -99,6 +99,12 @@ struct GraphParameters {
   /// Step 7: line vertices where the two smooth patches around them meet at less than this
   /// angle (degrees, between their normals) are dropped as lying on no sharp crease.
   double min_crease_angle_degrees = 21.0;
+  /// Ours (issue 12, data_borders.h): line vertices whose segments lie on the border of
+  /// the scanned region (the edge of the view, hole rims, occlusion silhouettes) are no
+  /// creases and are dropped. Off by default: measured on the degraded CAD clouds
+  /// (bench/results/degradations.md) it also drops crease vertices next to scan stripes
+  /// (stripes F1 0.93 -> 0.81) and leaves most border lines of the real scans in place.
+  bool drop_border_lines = false;
 };
 
 /// All parameters of Algorithm 1.
@@ -108,6 +114,9 @@ struct Parameters {
   /// Worker threads for the per-point work; 0 means all cores. The result does not
   /// depend on it.
   int threads = 0;
+  /// Ours (issue 12): also return the border of the scanned region as lines
+  /// (Result::border_lines).
+  bool border_lines = false;
 };
 
 }  // namespace featurelines

@@ -34,6 +34,8 @@ struct Report {
   const char* normals = "";            ///< the normal estimation used ("1-ring PCA", ...)
   double noise_level = 0;              ///< measured when the normals were chosen automatically
   std::size_t outlier_count = 0;       ///< points set aside as off the surface (outliers.h)
+  std::size_t border_point_count = 0;  ///< points on the border of the scanned region
+  std::size_t border_vertex_count = 0; ///< line vertices dropped as on that border
   double spread_ratio = 1;             ///< how evenly the neighbours spread (1: even)
   // Table 1.
   GraphSize g_all;
@@ -67,6 +69,9 @@ constexpr Index kNoSegment = ~Index(0);
 struct Result {
   /// The feature lines: representative points of the segments on the lines, and edges.
   LineMesh lines;
+  /// With Parameters::border_lines: the border of the scanned region (data_borders.h), its
+  /// points joined along the border. Empty otherwise.
+  LineMesh border_lines;
   /// Segment id of each vertex of `lines`; kNoSegment for a corner made by close_gaps.
   std::vector<Index> line_vertex_segment;
   /// Per input point: the estimated unit normal (unoriented) and its segment id.

@@ -57,6 +57,10 @@ struct FirstOrderSegmentation {
   /// An outlier has an empty 1-ring and a one-point segment of its own.
   std::vector<char> is_outlier;
   std::size_t outlier_count = 0;
+  /// Per input point, 1 if it lies on the hull of its k nearest neighbours projected into
+  /// their plane (its Voronoi cell in the 1-ring construction is unbounded): a point on
+  /// the border of the sampled region (data_borders.h). Outliers are never on it.
+  std::vector<char> on_hull;
   /// Median spread ratio of the k nearest neighbours (1: even; small: scan lines).
   double spread_ratio = 1.0;
   /// The k of the neighbourhoods used (2k on scan lines, see adapt_to_scan_lines).
