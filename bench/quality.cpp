@@ -162,6 +162,8 @@ void set_parameter(fl::Parameters& p, std::string key, const std::string& value)
   else if (key == "gap-closing-factor") p.graph.gap_closing_factor = as_double();
   else if (key == "min-crease-angle") p.graph.min_crease_angle_degrees = as_double();
   else if (key == "threads") p.threads = as_int();
+  else if (key == "max-edge-spacings") p.graph.max_edge_spacings = as_double();
+  else if (key == "drop-border-lines") p.graph.drop_border_lines = as_int() != 0;
   else throw std::invalid_argument("unknown parameter '" + key + "'");
 }
 

@@ -8,6 +8,7 @@ add_library(featurelines
   src/segmentation.cpp
   src/outliers.cpp
   src/data_borders.cpp
+  src/empty_space.cpp
   src/peel_boundaries.cpp
   src/segment_graph.cpp
   src/feature_graph.cpp

@@ -17,6 +17,7 @@ set(FEATURELINES_TESTS
   test_peel
   test_outliers
   test_data_borders
+  test_empty_space
   test_pipeline
   test_io
   test_tools

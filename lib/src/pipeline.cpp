@@ -5,6 +5,7 @@
 #include "featurelines/clean_up.h"
 #include "featurelines/close_gaps.h"
 #include "featurelines/data_borders.h"
+#include "featurelines/empty_space.h"
 #include "featurelines/errors.h"
 #include "featurelines/feature_graph.h"
 #include "featurelines/grow_connect.h"
@@ -194,6 +195,13 @@ Result extract_feature_lines(const std::vector<Vec3>& points, const Parameters& 
     graph = slide_junctions_to_corners(std::move(graph), positions);
     graph = remove_spikes_at_junctions(std::move(graph), positions, 60);
     graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
+  }
+  // Ours (issue 12): no edge across empty space.
+  if (gp.max_edge_spacings > 0) {
+    const std::vector<double> spacing =
+        segment_spacing(points, step1.one_rings, step1.segmentation);
+    if (remove_long_edges(graph, positions, spacing, gp.max_edge_spacings) > 0)
+      graph = clean_up(std::move(graph), gp.min_component_size, gp.long_branch);
   }
   // Ours (issue 12): the border of the scanned region is no crease.
   if (gp.drop_border_lines || parameters.border_lines) {

@@ -105,6 +105,11 @@ struct GraphParameters {
   /// (bench/results/degradations.md) it also drops crease vertices next to scan stripes
   /// (stripes F1 0.93 -> 0.81) and leaves most border lines of the real scans in place.
   bool drop_border_lines = false;
+  /// Ours (issue 12, empty_space.h): at the end of step 7, line edges longer than this
+  /// factor times the local sample spacing of their ends are removed (they cross empty
+  /// space). 0 keeps every edge. Measured (bench/results): 4 opens loops of the stepped
+  /// block and the fandisk, 5 and 6 keep them all; the mean F1 rises 0.915 -> 0.925.
+  double max_edge_spacings = 5.0;
 };
 
 /// All parameters of Algorithm 1.
