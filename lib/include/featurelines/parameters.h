@@ -108,8 +108,9 @@ struct GraphParameters {
   /// Ours (issue 12, empty_space.h): at the end of step 7, line edges longer than this
   /// factor times the local sample spacing of their ends are removed (they cross empty
   /// space). 0 keeps every edge. Measured (bench/results): 4 opens loops of the stepped
-  /// block and the fandisk, 5 and 6 keep them all; the mean F1 rises 0.915 -> 0.925.
-  double max_edge_spacings = 5.0;
+  /// block and the fandisk, 5 to 8 keep them all; at 8 the clean-suite mean F1 rises
+  /// 0.915 -> 0.923, the degraded mean stays 0.93 (at 5 the scan stripes lose 0.04).
+  double max_edge_spacings = 8.0;
 };
 
 /// All parameters of Algorithm 1.
