@@ -13,6 +13,11 @@
 #include <string>
 
 namespace featurelines {
+namespace {
+/// Points whose spread is below this factor times the neighbours' lower quartile skip
+/// the plane test.
+constexpr double kPlaneTestSpread = 1.15;
+}  // namespace
 
 std::vector<char> find_outliers(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
                                 const OutlierParameters& parameters) {
@@ -58,6 +63,9 @@ std::vector<char> find_outliers(const std::vector<Vec3>& points, const IndexList
       }
       // Near the surface but off it: far from the plane its neighbours fit. (A crease or
       // corner point lies on the edge of its neighbours' plane fit, well within this.)
+      // A point 1.2 spacings above the surface sees its neighbours farther than they see
+      // theirs; the plane fit (the costly part) runs only where that shows.
+      if (s <= kPlaneTestSpread * local) continue;
       const Vec3& p = points[std::size_t(i)];
       detail::CovarianceAccumulator acc(p);
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
