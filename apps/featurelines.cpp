@@ -75,6 +75,9 @@ std::string usage() {
       option_text("--report-json FILE",
                   "the tables, the parameters used and counts of the result as JSON; - = "
                   "standard output") +
+      option_text("--borders FILE",
+                  "also the border of the scanned region (view edge, holes, occlusions) as "
+                  "lines, in the format of the extension") +
       option_text("--segments-ply FILE",
                   "the points coloured by segment (binary PLY): smooth (large) segments in "
                   "random colours, small ones black");
@@ -127,6 +130,7 @@ struct Options {
   std::string input;
   std::string output;
   std::string segments_ply;
+  std::string borders;  ///< --borders: the border of the scanned region as lines
   std::string report_json;
   std::string output_format;
   std::string columns;  // the text columns, "" = detect
@@ -185,6 +189,9 @@ Options parse(int argc, char** argv) {
       o.output = next_value();
     } else if (arg == "--segments-ply") {
       o.segments_ply = next_value();
+    } else if (arg == "--borders") {
+      o.borders = next_value();
+      o.parameters.border_lines = true;
     } else if (arg == "--report-json") {
       o.report_json = next_value();
     } else if (arg == "--output-format") {
@@ -218,7 +225,8 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.input.empty()) throw UsageError{"no input file"};
-  if (o.output.empty() && !o.report && o.segments_ply.empty() && o.report_json.empty())
+  if (o.output.empty() && !o.report && o.segments_ply.empty() && o.report_json.empty() &&
+      o.borders.empty())
     throw UsageError{
         "nothing to do: give -o FILE, --report, --report-json FILE or --segments-ply FILE"};
   return o;
@@ -272,6 +280,10 @@ int run(const Options& o) {
   const std::string lines_file = add(o.output, "the lines (-o)");
   const std::string segments_file = add(o.segments_ply, "the segments (--segments-ply)");
   const std::string json_file = add(o.report_json, "the report (--report-json)");
+  if (o.borders == "-") throw fl::InvalidInput("--borders needs a file name, not '-'.");
+  const std::string borders_file = add(o.borders, "the border lines (--borders)");
+  const fl::LineFormat borders_format =
+      o.borders.empty() ? fl::LineFormat::obj : fl::line_format_of_path(o.borders);
   // What is for the user goes to standard output, unless that carries data.
   std::string text;
   FILE* const text_stream = to_stdout ? stderr : stdout;
@@ -326,6 +338,11 @@ int run(const Options& o) {
       data_for_stdout = bytes.str();
     else
       write_output(lines_file, o.output, bytes.str());
+  }
+  if (!o.borders.empty()) {
+    std::ostringstream bytes;
+    fl::write_lines(bytes, result.border_lines, borders_format);
+    write_output(borders_file, o.borders, bytes.str());
   }
   if (!o.segments_ply.empty()) {
     std::vector<featurelines::Rgb> colors(cloud.points.size());

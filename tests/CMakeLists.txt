@@ -16,6 +16,9 @@ set(FEATURELINES_TESTS
   test_polish
   test_peel
   test_crease
+  test_outliers
+  test_data_borders
+  test_empty_space
   test_pipeline
   test_parameters
   test_io

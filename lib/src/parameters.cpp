@@ -120,6 +120,37 @@ std::vector<ParameterDescriptor> make_table() {
        "candidates. Off gives the paper's segmentation, which misses such creases.",
        kBoolean, 0, 1, false, kAdvanced, {},
        FEATURELINES_WHOLE_FIELD(segmentation.peel_crease_boundaries)},
+      {"segmentation.remove_outliers", "remove-outliers", "RemoveOutliers",
+       "Set outliers aside (not in the paper)", nullptr, kStep1,
+       "ours: points off the surface (judged from their neighbourhoods) take no part in "
+       "the segmentation and never become line vertices",
+       "Points that lie off the surface, such as stray scanner points, are set aside before "
+       "the segmentation, so that no line runs out to them. Off keeps every point.",
+       kBoolean, 0, 1, false, kAdvanced, {},
+       FEATURELINES_WHOLE_FIELD(segmentation.remove_outliers)},
+      {"segmentation.outlier_ratio", "outlier-ratio", "OutlierRatio", "Outlier ratio", "X",
+       kStep1,
+       "outliers: a point whose mean neighbour distance exceeds this factor times the lower "
+       "quartile of its neighbours' is off the surface",
+       "How far a point's neighbours may be, compared with its neighbours' own, before it "
+       "counts as an outlier. Lowering it sets more points aside.",
+       kReal, 1, 100, false, kAdvanced, {}, FEATURELINES_REAL_FIELD(segmentation.outlier_ratio)},
+      {"segmentation.adapt_to_scan_lines", "adapt-to-scan-lines", "AdaptToScanLines",
+       "Adapt to scan lines (not in the paper)", nullptr, kStep1,
+       "ours: when the nearest neighbours line up along scan lines, neighbourhoods of 2k "
+       "neighbours",
+       "On scans whose points lie along parallel lines the k nearest neighbours all lie on "
+       "one line; the neighbourhoods are then taken twice as large.",
+       kBoolean, 0, 1, false, kAdvanced, {},
+       FEATURELINES_WHOLE_FIELD(segmentation.adapt_to_scan_lines)},
+      {"segmentation.min_spread_ratio", "min-spread-ratio", "MinSpreadRatio",
+       "Scan line spread ratio", "X", kStep1,
+       "scan lines: below this median spread ratio of the neighbourhoods (about 0.75 on an "
+       "even sample) the cloud counts as made of scan lines",
+       "The median ratio of the second to the largest spread of the neighbourhoods below "
+       "which the points count as lined up along scan lines.",
+       kReal, 0, 1, false, kAdvanced, {},
+       FEATURELINES_REAL_FIELD(segmentation.min_spread_ratio)},
       {"graph.large_segment_size", "large-segment-size", "LargeSegmentSize",
        "Large segment size (0 = auto)", "N", kGraphs,
        "segments with fewer points are feature candidates; 0 = the paper's mean segment size, "
@@ -213,6 +244,20 @@ std::vector<ParameterDescriptor> make_table() {
        "through more noise but merge creases that lie close together and take short fillets "
        "for creases; 0 chooses it from the noise level.",
        kReal, 0, 20, false, kAdvanced, {}, FEATURELINES_REAL_FIELD(polish.crease_test_scale)},
+      {"polish.max_edge_spacings", "max-edge-spacings", "MaxEdgeSpacings",
+       "Max edge (local spacings, 0 = off)", "X", kStep7,
+       "step 7: line edges longer than this many local sample spacings cross empty space and "
+       "are removed; 0 = keep all",
+       "A line edge longer than this many local sample spacings bridges empty space (a hole, "
+       "a gap between scans) and is removed. Lowering it removes more long edges.",
+       kReal, 0, 1000, false, kAdvanced, {}, FEATURELINES_REAL_FIELD(polish.max_edge_spacings)},
+      {"polish.drop_border_lines", "drop-border-lines", "DropBorderLines",
+       "Drop lines on the data border", nullptr, kStep7,
+       "step 7: line vertices on the border of the scanned region are dropped (off: it also "
+       "drops creases next to scan stripes)",
+       "Removes line vertices on the border of the scanned region (the edge of the view, "
+       "hole rims, occlusion silhouettes), which are no creases.",
+       kBoolean, 0, 1, false, kAdvanced, {}, FEATURELINES_WHOLE_FIELD(polish.drop_border_lines)},
       {"threads", "threads", "Threads", "Threads (0 = all cores)", "N", kOther,
        "worker threads, 0 = all cores; the result does not depend on it",
        "Worker threads for the per-point steps; 0 uses all cores. The result does not "

@@ -5,6 +5,8 @@
 #include "featurelines/clean_up.h"
 #include "featurelines/close_gaps.h"
 #include "featurelines/crease_test.h"
+#include "featurelines/data_borders.h"
+#include "featurelines/empty_space.h"
 #include "featurelines/errors.h"
 #include "featurelines/feature_graph.h"
 #include "featurelines/grow_connect.h"
@@ -107,10 +109,11 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
       segment_point_cloud(points, parameters.segmentation, input_normals, step1_progress);
   report.seconds_segmentation = clock.next(0.70, "G_all");
   report.noise_level = step1.noise_level;
+  report.spread_ratio = step1.spread_ratio;
   switch (step1.normals_used) {
     case NormalEstimation::one_ring_pca: report.normals = "1-ring PCA"; break;
     case NormalEstimation::knn_pca:
-      report.normals = step1.normals_neighbors > parameters.segmentation.k ? "2k-nearest PCA"
+      report.normals = step1.normals_neighbors > step1.k_used ? "2k-nearest PCA"
                                                                            : "k-nearest PCA";
       break;
     default: report.normals = "input normals"; break;
@@ -119,9 +122,12 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   // The small/large threshold is that of the segmentation itself: peeling adds many
   // one-point segments, which must not lower the mean size the paper's heuristic takes.
   // (With exact normals the mean is a face's size: automatic_large_segment_size caps it.)
-  const int large_segment_size = gp.large_segment_size != 0
-                                     ? gp.large_segment_size
-                                     : int(automatic_large_segment_size(step1.segmentation));
+  // The outliers' one-point segments are no segments of the surface: not in the mean.
+  report.outlier_count = step1.outlier_count;
+  const int large_segment_size =
+      gp.large_segment_size != 0
+          ? gp.large_segment_size
+          : int(automatic_large_segment_size(step1.segmentation, step1.outlier_count));
   if (parameters.segmentation.peel_crease_boundaries) {
     BoundaryPeelingParameters peeling;
     peeling.large_segment_size = Index(large_segment_size);
@@ -200,6 +206,24 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
     graph = clean_up(std::move(graph), cleaning);
   } else {
     crease_angles = measure_crease_angles(graph, points, step1, g_all.is_large, crease_test);
+  }
+  if (pp.enabled && pp.max_edge_spacings > 0) {
+    // Ours (issue 12): no edge across empty space.
+    const std::vector<double> spacing =
+        segment_spacing(points, step1.one_rings, step1.segmentation);
+    if (remove_long_edges(graph, positions, spacing, pp.max_edge_spacings) > 0)
+      graph = clean_up(std::move(graph), cleaning);
+  }
+  // Ours (issue 12): the border of the scanned region is no crease.
+  if ((pp.enabled && pp.drop_border_lines) || parameters.border_lines) {
+    const DataBorder border = find_data_border(step1.one_rings, step1.on_hull);
+    report.border_point_count = border.point_count;
+    if (pp.enabled && pp.drop_border_lines) {
+      report.border_vertex_count =
+          remove_border_vertices(graph, border, step1.one_rings, step1.segmentation);
+      graph = clean_up(std::move(graph), cleaning);
+    }
+    if (parameters.border_lines) result.border_lines = border_line_mesh(points, border);
   }
   fill_unmeasured_crease_angles(graph, crease_angles);
   report.seconds_polish = clock.next(1.0, "done");

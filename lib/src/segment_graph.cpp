@@ -57,15 +57,23 @@ Index mean_segment_size(const Segmentation& segmentation) {
   return static_cast<Index>((n + segments - 1) / segments);
 }
 
-Index automatic_large_segment_size(const Segmentation& segmentation) {
-  const Index mean = mean_segment_size(segmentation);
+Index automatic_large_segment_size(const Segmentation& segmentation,
+                                   std::size_t outlier_count) {
+  const std::size_t surface_points = segmentation.segment_of_point.size() - outlier_count;
+  const std::size_t surface_segments = segmentation.segment_count() - outlier_count;
+  const Index mean =
+      outlier_count == 0
+          ? mean_segment_size(segmentation)
+          : Index((surface_points + surface_segments - 1) /
+                  std::max<std::size_t>(1, surface_segments));
   std::vector<Index> sizes = segmentation.segment_size;
   std::sort(sizes.begin(), sizes.end());
-  const std::size_t half = segmentation.segment_of_point.size() / 2;
+  // The outliers' one-point segments come first in this order: skip as many.
+  const std::size_t half = surface_points / 2;
   std::size_t covered = 0;
-  for (Index size : sizes) {
-    covered += size;
-    if (covered > half) return std::max<Index>(1, std::min<Index>(mean, size / 2));
+  for (std::size_t i = std::min(outlier_count, sizes.size()); i < sizes.size(); ++i) {
+    covered += sizes[i];
+    if (covered > half) return std::max<Index>(1, std::min<Index>(mean, sizes[i] / 2));
   }
   return mean;
 }

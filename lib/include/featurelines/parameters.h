@@ -26,6 +26,9 @@ struct Parameters {
   /// Worker threads for the per-point work; 0 means all cores. The result does not
   /// depend on it.
   int threads = 0;
+  /// Ours (issue 12): also return the border of the scanned region as lines
+  /// (Result::border_lines).
+  bool border_lines = false;
 };
 
 /// Checks every parameter against its range (the ranges of parameter_table.h, and those of

@@ -33,7 +33,10 @@ Index mean_segment_size(const Segmentation& segmentation);
 /// segment per face and nothing else, the mean is then a typical face's size, and every
 /// face below it would count as small (no line at all). Where small segments are many,
 /// the mean is far below that median and the paper's rule is unchanged.
-Index automatic_large_segment_size(const Segmentation& segmentation);
+/// `outlier_count` one-point segments are outliers set aside (outliers.h): no segments of
+/// the surface, so neither in the mean nor in the median.
+Index automatic_large_segment_size(const Segmentation& segmentation,
+                                   std::size_t outlier_count = 0);
 
 /// Builds G_all. `large_segment_size` 0 selects the paper's heuristic (mean segment size:
 /// large when size >= n/segments, recorded as the integer threshold ceil(n/segments)).

@@ -50,6 +50,21 @@ struct SegmentationParameters {
   /// between them (shallow creases), peel the boundary points into small segments
   /// (peel_boundaries.h). false gives the paper's segmentation.
   bool peel_crease_boundaries = true;
+  /// Ours (issue 12, outliers.h): points off the surface, judged from their
+  /// neighbourhoods, are set aside before the 1-rings: they are in no one's 1-ring, form
+  /// one-point segments of their own that join no graph, and never become line vertices.
+  /// false keeps them (the paper).
+  bool remove_outliers = true;
+  /// The outlier test's factor on the mean neighbour distance against the neighbours'
+  /// median of it (OutlierParameters::local_ratio).
+  double outlier_ratio = 3.0;
+  /// Ours (issue 12): when the k nearest neighbours line up along scan lines (their median
+  /// spread ratio, sqrt of the middle over the largest eigenvalue of their covariance, is
+  /// below min_spread_ratio; about 0.75 on an even sample, 0.2-0.4 on scan stripes), the
+  /// neighbourhoods are taken from 2k nearest neighbours.
+  bool adapt_to_scan_lines = true;
+  /// See adapt_to_scan_lines.
+  double min_spread_ratio = 0.5;
 };
 
 /// The k nearest neighbours of every point (the point itself excluded), nearest first:
@@ -94,6 +109,18 @@ struct FirstOrderSegmentation {
   NormalEstimation normals_used = NormalEstimation::one_ring_pca;  ///< automatic resolved
   double noise_level = 0;  ///< estimate_noise_level (computed for automatic only)
   int normals_neighbors = 0;  ///< neighbours of the k-nearest PCA normals, if used
+  /// Per input point, 1 if set aside as an outlier (empty when remove_outliers is off).
+  /// An outlier has an empty 1-ring and a one-point segment of its own.
+  std::vector<char> is_outlier;
+  std::size_t outlier_count = 0;
+  /// Per input point, 1 if it lies on the hull of its k nearest neighbours projected into
+  /// their plane (its Voronoi cell in the 1-ring construction is unbounded): a point on
+  /// the border of the sampled region (data_borders.h). Outliers are never on it.
+  std::vector<char> on_hull;
+  /// Median spread ratio of the k nearest neighbours (1: even; small: scan lines).
+  double spread_ratio = 1.0;
+  /// The k of the neighbourhoods used (2k on scan lines, see adapt_to_scan_lines).
+  int k_used = 0;
   Segmentation segmentation;
 };
 
