@@ -42,7 +42,12 @@ const vcg::Color4b kSmallSegmentColor(220, 0, 0, 255);
 // Per-vertex colour of the "Feature lines" layer: MeshLab draws edges in a dark grey of its
 // own by default, which vanishes on the points; with the layer's colour set to "Vert" (the
 // wireframe tab of the layer dialog) the lines stand out from the points.
-const vcg::Color4b kLineColor(255, 215, 0, 255);
+// By crease angle: yellow for shallow creases (20 degrees) to orange-red for right angles
+// and sharper, so that the sharpness shows at once; the angle itself is the quality.
+vcg::Color4b lineColor(float crease_angle_degrees) {
+  const float t = std::min(1.0f, std::max(0.0f, (crease_angle_degrees - 20.0f) / 70.0f));
+  return vcg::Color4b(255, static_cast<unsigned char>(230.0f - 160.0f * t), 0, 255);
+}
 
 // A deterministic pastel-to-saturated colour per segment id: a hash of the id (so
 // neighbouring ids, which are often neighbouring segments, get unrelated colours) mapped
@@ -322,8 +327,9 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(QAction* action, MeshDocument
     for (auto vh : lines.vertices()) {
       const auto& q = lines.point(vh);
       v[vh.idx()].P() = Point3m(Scalarm(q[0]), Scalarm(q[1]), Scalarm(q[2]));
-      v[vh.idx()].C() = kLineColor;
-      v[vh.idx()].Q() = CMeshO::VertexType::QualityType(result.line_vertex_crease_angle[size_t(vh.idx())]);
+      const float angle = result.line_vertex_crease_angle[size_t(vh.idx())];
+      v[vh.idx()].C() = lineColor(angle);
+      v[vh.idx()].Q() = CMeshO::VertexType::QualityType(angle);
     }
   }
   if (lines.n_edges() > 0) {
