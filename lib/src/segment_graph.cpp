@@ -73,7 +73,9 @@ Index automatic_large_segment_size(const Segmentation& segmentation,
   std::size_t covered = 0;
   for (std::size_t i = std::min(outlier_count, sizes.size()); i < sizes.size(); ++i) {
     covered += sizes[i];
-    if (covered > half) return std::max<Index>(1, std::min<Index>(mean, sizes[i] / 2));
+    // Never below 2: a threshold of 1 makes every segment large, no candidate at all (on
+    // very noisy clouds most points are one-point segments, and the median point's too).
+    if (covered > half) return std::min<Index>(mean, std::max<Index>(2, sizes[i] / 2));
   }
   return mean;
 }

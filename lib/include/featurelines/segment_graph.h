@@ -32,7 +32,9 @@ Index mean_segment_size(const Segmentation& segmentation);
 /// segments along the creases; with exact normals (a CAD model's) region growing makes one
 /// segment per face and nothing else, the mean is then a typical face's size, and every
 /// face below it would count as small (no line at all). Where small segments are many,
-/// the mean is far below that median and the paper's rule is unchanged.
+/// the mean is far below that median and the paper's rule is unchanged. The cap is never
+/// below 2, so that a cloud made mostly of one-point segments (very noisy normals) keeps
+/// the paper's threshold.
 /// `outlier_count` one-point segments are outliers set aside (outliers.h): no segments of
 /// the surface, so neither in the mean nor in the median.
 Index automatic_large_segment_size(const Segmentation& segmentation,
