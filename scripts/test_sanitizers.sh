@@ -16,4 +16,7 @@ cmake --build build-asan -j"$(nproc)"
 # count as a leak.
 export ASAN_OPTIONS="halt_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
+# The packaging tests (package.*: install, a consumer project, cpack) are about the
+# installed files, which scripts/test.sh checks; a consumer built without the sanitizers
+# cannot link the instrumented library, so they are left out here.
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E '^package\.' "$@"
