@@ -72,10 +72,10 @@ std::string invalid_input_message(const std::vector<Vec3>& points,
   return "";
 }
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
+// run_program (test_support.h): a crash or a hang shows as an exit code other than 0, 1
+// and 2 (timeout's 124, or 128 + the signal).
+using Run = featurelines::testing::ProgramRun;
+using featurelines::testing::run_program;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -88,20 +88,6 @@ std::vector<std::string> lines_of(const std::string& text) {
 std::string last_line(const std::string& text) {
   const auto lines = lines_of(text);
   return lines.empty() ? std::string() : lines.back();
-}
-
-/// Runs the program under a time limit; a crash or a hang shows as an exit code other
-/// than 0, 1 and 2 (timeout's 124, or 128 + the signal).
-Run run_program(const TempDir& dir, const std::string& arguments) {
-  const std::string command = "timeout 120 '" + std::string(FEATURELINES_PROGRAM) + "' " +
-                              arguments + " > '" + dir.file("out.txt") + "' 2> '" +
-                              dir.file("err.txt") + "'";
-  const int status = std::system(command.c_str());
-  Run run;
-  if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = read_bytes(dir.file("out.txt"));
-  run.err = read_bytes(dir.file("err.txt"));
-  return run;
 }
 
 }  // namespace

@@ -21,26 +21,8 @@ using featurelines::testing::TempDir;
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-/// Runs the program in `dir` (so relative names are relative to it); `redirect` replaces
-/// the capture of standard output (e.g. "> /dev/full").
-Run run_program(const TempDir& dir, const std::string& arguments, const std::string& redirect = "") {
-  const std::string command = "cd '" + dir.path().string() + "' && timeout 120 '" +
-                              std::string(FEATURELINES_PROGRAM) + "' " + arguments + " " +
-                              (redirect.empty() ? "> out.txt" : redirect) + " 2> err.txt";
-  const int status = std::system(command.c_str());
-  Run run;
-  if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = read_bytes(dir.file("out.txt"));
-  run.err = read_bytes(dir.file("err.txt"));
-  fs::remove(dir.file("out.txt"));
-  fs::remove(dir.file("err.txt"));
-  return run;
-}
+using Run = featurelines::testing::ProgramRun;
+using featurelines::testing::run_program;
 
 /// The names in the folder, but the input.
 std::set<std::string> outputs_in(const TempDir& dir) {
@@ -177,7 +159,7 @@ TEST_CASE("outputs: a failed write to standard output is an error") {
   for (const std::string& arguments : {kCube + " --report -o lines.obj", kCube + " -o -",
                                        kCube + " --report-json -"}) {
     INFO(arguments);
-    const Run r = run_program(dir, arguments, "> /dev/full");
+    const Run r = run_program(dir, arguments, 120, "> /dev/full");
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains("standard output"));
     CHECK(outputs_in(dir).empty());  // and lines.obj was not left either

@@ -36,21 +36,13 @@ namespace {
 
 const std::string kDir = FEATURELINES_RELIABILITY_DIR;
 
-struct Run {
-  int exit_code = -1;  // 124: timed out; 128 + n: killed by signal n
-  std::string out, err;
-};
+using Run = featurelines::testing::ProgramRun;
 
-Run run_program(const TempDir& dir, const std::string& arguments) {
-  const std::string command = "timeout -k 5 30 '" + std::string(FEATURELINES_PROGRAM) + "' " +
-                              arguments + " > '" + dir.file("out.txt") + "' 2> '" +
-                              dir.file("err.txt") + "'";
-  const int status = std::system(command.c_str());
-  Run run;
-  if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = read_bytes(dir.file("out.txt"));
+Run run_without_progress(const TempDir& dir, const std::string& arguments) {
+  Run run = featurelines::testing::run_program(dir, arguments, 30);
   // Off a terminal the progress goes to stderr one line per step; only the rest counts here.
-  std::istringstream err(read_bytes(dir.file("err.txt")));
+  std::istringstream err(run.err);
+  run.err.clear();
   for (std::string line; std::getline(err, line);)
     if (line.rfind("featurelines: [", 0) != 0) run.err += line + "\n";
   return run;
@@ -160,7 +152,7 @@ TEST_CASE("reliability: every reproducer exits cleanly, the reader ones as they 
     // A new reproducer must be given its expected outcome here.
     CHECK((expected != reader_cases().end() || pipeline));
     ++files;
-    const Run r = run_program(dir, quoted(path) + " " + out);
+    const Run r = run_without_progress(dir, quoted(path) + " " + out);
     check_clean(r, name);
     if (expected == reader_cases().end()) continue;
     if (expected->second.outcome == Outcome::kError) {
@@ -191,7 +183,7 @@ TEST_CASE("reliability: every reproducer exits cleanly, the reader ones as they 
     fs::create_directories(dir.file("folder.ply"));
     for (const char* name : {"fifo.ply", "zero.ply", "zero.xyz", "folder.ply"}) {
       INFO(name);
-      const Run r = run_program(dir, quoted(dir.file(name)) + " " + out);
+      const Run r = run_without_progress(dir, quoted(dir.file(name)) + " " + out);
       check_clean(r, name);
       CHECK(r.exit_code == 1);
     }
@@ -206,7 +198,7 @@ TEST_CASE("reliability: pipeline and output reproducers have their correct outco
   TempDir dir("test_reliability");
   const std::string out = "-o " + quoted(dir.file("lines.obj"));
   auto run_file = [&](const std::string& name, const std::string& more = "") {
-    const Run r = run_program(dir, quoted(kDir + "/" + name) + " " + out + more);
+    const Run r = run_without_progress(dir, quoted(kDir + "/" + name) + " " + out + more);
     check_clean(r, name);
     return r;
   };
@@ -244,11 +236,11 @@ TEST_CASE("reliability: pipeline and output reproducers have their correct outco
       ply.write(reinterpret_cast<const char*>(p), sizeof p);
     }
     ply.close();
-    check_clean(run_program(dir, quoted(dir.file("identical.ply")) + " " + out), "identical.ply");
+    check_clean(run_without_progress(dir, quoted(dir.file("identical.ply")) + " " + out), "identical.ply");
   }
   SECTION("--long-branch 180 is refused by name; the largest allowed value finishes") {
     const Run refused =
-        run_program(dir, quoted(kDir + "/cube_scale_1.ply") + " " + out + " --long-branch 180");
+        run_without_progress(dir, quoted(kDir + "/cube_scale_1.ply") + " " + out + " --long-branch 180");
     CHECK(refused.exit_code == 2);
     CHECK_THAT(refused.err, Catch::Contains("--long-branch") && Catch::Contains("180"));
     check_clean(run_file("cube_scale_1.ply", " --long-branch 50"), "cube_scale_1.ply");
@@ -256,10 +248,10 @@ TEST_CASE("reliability: pipeline and output reproducers have their correct outco
   SECTION("the output may not overwrite the input, nor another output") {
     fs::copy_file(kDir + "/cube40.ply", dir.file("in.ply"));
     const std::string before = read_bytes(dir.file("in.ply"));
-    const Run same = run_program(dir, quoted(dir.file("in.ply")) + " -o " + quoted(dir.file("in.ply")));
+    const Run same = run_without_progress(dir, quoted(dir.file("in.ply")) + " -o " + quoted(dir.file("in.ply")));
     CHECK(same.exit_code == 1);
     CHECK(read_bytes(dir.file("in.ply")) == before);
-    const Run twice = run_program(dir, quoted(dir.file("in.ply")) + " -o " + quoted(dir.file("a.out")) +
+    const Run twice = run_without_progress(dir, quoted(dir.file("in.ply")) + " -o " + quoted(dir.file("a.out")) +
                                            " --segments-ply " + quoted(dir.file("a.out")));
     CHECK(twice.exit_code == 1);
   }
@@ -268,7 +260,7 @@ TEST_CASE("reliability: pipeline and output reproducers have their correct outco
     for (const std::string& bad : {std::string("/dev/full"), dir.file("nofolder/s.ply")}) {
       INFO(bad);
       fs::remove(dir.file("lines.obj"));
-      const Run r = run_program(dir, in + " " + out + " --segments-ply " + quoted(bad));
+      const Run r = run_without_progress(dir, in + " " + out + " --segments-ply " + quoted(bad));
       CHECK(r.exit_code == 1);
       CHECK(!fs::exists(dir.file("lines.obj")));
     }

@@ -1,10 +1,12 @@
 // Small helpers shared by the tests that write files.
 #pragma once
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -66,5 +68,33 @@ inline std::string read_bytes(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+#ifdef FEATURELINES_PROGRAM
+/// One run of the program: its exit status (124: timed out; 128 + n: killed by signal n;
+/// -1: not exited) and what it printed.
+struct ProgramRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// Runs the program in `dir` (relative names are relative to it) under a time limit, so a
+/// hang shows as exit status 124; `redirect` replaces the capture of standard output (e.g.
+/// "> /dev/full", then `out` is empty).
+inline ProgramRun run_program(const TempDir& dir, const std::string& arguments,
+                              int seconds = 120, const std::string& redirect = "") {
+  const std::string command = "cd '" + dir.path().string() + "' && timeout -k 5 " +
+                              std::to_string(seconds) + " '" + FEATURELINES_PROGRAM + "' " +
+                              arguments + " " + (redirect.empty() ? "> out.txt" : redirect) +
+                              " 2> err.txt";
+  const int status = std::system(command.c_str());
+  ProgramRun run;
+  if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+  run.out = read_bytes(dir.file("out.txt"));
+  run.err = read_bytes(dir.file("err.txt"));
+  std::filesystem::remove(dir.file("out.txt"));
+  std::filesystem::remove(dir.file("err.txt"));
+  return run;
+}
+#endif
 
 }  // namespace featurelines::testing

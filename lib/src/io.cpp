@@ -4,6 +4,8 @@
 
 #include "featurelines/errors.h"
 
+#include "file_names.h"
+
 #include "readers/readers.h"
 
 #include <algorithm>
@@ -19,16 +21,6 @@
 
 namespace featurelines {
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  const std::size_t slash = path.find_last_of("/\\");
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 void write_file(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -70,7 +62,7 @@ std::string ply_header(std::size_t count, bool with_normals, bool with_colors) {
 }  // namespace
 
 PointCloud read_point_cloud(const std::string& path, const ReadOptions& options) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = detail::lower_extension(path);
   // Refused before the file is opened: formats that need a library bookworm lacks.
   if (ext == "laz")
     throw IoError("cannot read '" + path + "': it is compressed LAS (LAZ), which featurelines "

@@ -7,6 +7,8 @@
 #include "featurelines/io.h"
 #include "featurelines/output_files.h"
 
+#include "file_names.h"
+
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 
 #include <algorithm>
@@ -21,16 +23,6 @@
 
 namespace featurelines {
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 // Shortest text that reads back as the same float: 9 significant digits, as "%.9g" but
 // independent of the locale.
@@ -195,7 +187,7 @@ LineFormat line_format_from_name(const std::string& name) {
 }
 
 LineFormat line_format_of_path(const std::string& path) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = detail::lower_extension(path);
   if (ext == "obj" || ext == "ply" || ext == "dxf") return line_format_from_name(ext);
   throw InvalidInput("cannot write lines to '" + path + "': unknown file type" +
                      (ext.empty() ? std::string() : " '." + ext + "'") +

@@ -78,19 +78,21 @@ bool Input::refill() {
   end_ = begin_ + kept;
   const std::size_t room = storage_.size() - kept;
   if (room == 0) return false;
+  const std::size_t got = read_some(storage_.data() + kept, room);
+  end_ += got;
+  return got > 0;
+}
+
+std::size_t Input::read_some(char* out, std::size_t n) {
   while (true) {
-    const ssize_t got = ::read(fd_, storage_.data() + kept, room);
+    const ssize_t got = ::read(fd_, out, n);
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) {
       const int error = errno;
       fail(std::string("a read failed (") + std::strerror(error) + ")");
     }
-    if (got == 0) {
-      at_end_ = true;
-      return false;
-    }
-    end_ += got;
-    return true;
+    if (got == 0) at_end_ = true;
+    return static_cast<std::size_t>(got);
   }
 }
 
@@ -137,18 +139,10 @@ std::size_t Input::read(char* out, std::size_t n) {
     if (begin_ == end_) {
       if (at_end_) break;
       if (n - done >= storage_.size()) {  // a large block: straight into the caller's memory
-        const ssize_t got = ::read(fd_, out + done, n - done);
-        if (got < 0 && errno == EINTR) continue;
-        if (got < 0) {
-          const int error = errno;
-          fail(std::string("a read failed (") + std::strerror(error) + ")");
-        }
-        if (got == 0) {
-          at_end_ = true;
-          break;
-        }
-        done += static_cast<std::size_t>(got);
-        consumed_ += static_cast<std::uint64_t>(got);
+        const std::size_t got = read_some(out + done, n - done);
+        if (got == 0) break;
+        done += got;
+        consumed_ += got;
         continue;
       }
       if (!refill()) break;

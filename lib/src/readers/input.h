@@ -51,6 +51,9 @@ class Input {
 
  private:
   bool refill();  // more bytes into the window; false at the end
+  /// One read(2) of at most n bytes into `out`, retried on EINTR; 0 at the end of the file
+  /// (and at_end_ set). \throw IoError on a read error.
+  std::size_t read_some(char* out, std::size_t n);
 
   std::string name_;
   int fd_ = -1;
