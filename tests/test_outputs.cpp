@@ -100,6 +100,7 @@ TEST_CASE("outputs: --report-json has the tables, the parameters used and the co
   CHECK(json_integer(chosen, "large_segment_size") > 1);  // ... and as used
   CHECK(json_integer(json, "face_loops") >= 6);
   CHECK(json_integer(json, "open_ends") >= 0);
+  CHECK(json_integer(json, "outliers") == 0);  // a clean sample has none
   // Balanced braces: one object.
   CHECK(std::count(json.begin(), json.end(), '{') == std::count(json.begin(), json.end(), '}'));
 }

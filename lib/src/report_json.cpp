@@ -133,6 +133,7 @@ std::string report_json(const Result& result, const Parameters& parameters,
   counts.add("points", number(r.point_count))
       .add("segments", number(r.segment_count))
       .add("small_segments", number(r.small_segment_count))
+      .add("outliers", number(r.outlier_count))
       .add("line_vertices", number(c.vertices))
       .add("line_edges", number(c.edges))
       .add("polylines", number(c.polylines))
