@@ -6,23 +6,64 @@
 
 using namespace featurelines;
 
-TEST_CASE("empty space: edges longer than the factor times the local spacing go, the others stay") {
-  // Four segments at x = 0, 1, 2 and 12; local spacings 0.5, 0.5, 0.5, 1. A corner slot 4.
+namespace {
+
+// Two rows of points 0.1 apart along x, at y = 0: from x = 0 to 1 and from x = 3 to 4
+// (a gap of 2, 20 spacings), each point's spacing 0.1.
+std::vector<Vec3> two_rows() {
+  std::vector<Vec3> points;
+  for (int i = 0; i <= 10; ++i) points.emplace_back(0.1f * float(i), 0.0f, 0.0f);
+  for (int i = 0; i <= 10; ++i) points.emplace_back(3.0f + 0.1f * float(i), 0.0f, 0.0f);
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("empty space: a long edge across the gap goes, a long edge over the points is split") {
+  const std::vector<Vec3> points = two_rows();
+  const std::vector<double> point_spacing(points.size(), 0.1);
+  // Segments 0..3 at x = 0, 1, 3, 4 (local spacing 0.1 each), a corner slot 4 at x = 0.1.
   FeatureGraph graph(4);
-  const std::vector<Vec3> positions{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(12, 0, 0),
-                                    Vec3(2, 3, 0)};
-  graph.add_edge(0, 1);
-  graph.add_edge(1, 2);
-  graph.add_edge(2, 3);  // 10 long: 10 local spacings of its sparser end
+  std::vector<Vec3> positions{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(3, 0, 0), Vec3(4, 0, 0)};
+  const std::vector<double> segment_spacing{0.1, 0.1, 0.1, 0.1};
+  graph.add_edge(0, 1);  // 1 long over the first row: 20 local spacings (half the 1-ring's)
+  graph.add_edge(1, 2);  // 2 long across the gap
+  graph.add_edge(2, 3);  // over the second row
   const Index corner = graph.add_slot();
-  graph.add_edge(2, corner);  // 3 long: the corner takes its neighbour's spacing, 0.5
-  const std::vector<double> spacing{0.5, 0.5, 0.5, 1.0};
-  CHECK(remove_long_edges(graph, positions, spacing, 5.0) == 2);
-  CHECK(graph.has_edge(0, 1));
-  CHECK(graph.has_edge(1, 2));
-  CHECK_FALSE(graph.has_edge(2, 3));
-  CHECK_FALSE(graph.has_edge(2, corner));
-  CHECK(remove_long_edges(graph, positions, spacing, 0.0) == 0);
+  positions.push_back(Vec3(0.1f, 0, 0));
+  graph.add_edge(0, corner);  // short: kept as it is
+
+  LongEdgeParameters cut_only;
+  FeatureGraph cut = graph;
+  std::vector<Vec3> cut_positions = positions;
+  CHECK(cut_edges_across_empty_space(cut, cut_positions, points, point_spacing, segment_spacing,
+                                     cut_only) == 1);
+  CHECK(cut.has_edge(0, 1));
+  CHECK_FALSE(cut.has_edge(1, 2));
+  CHECK(cut.has_edge(2, 3));
+  CHECK(cut.has_edge(0, corner));
+  CHECK(cut_positions.size() == positions.size());
+
+  LongEdgeParameters split = cut_only;
+  split.split_sampled = true;
+  CHECK(cut_edges_across_empty_space(graph, positions, points, point_spacing, segment_spacing,
+                                     split) == 1);
+  CHECK_FALSE(graph.has_edge(1, 2));
+  CHECK_FALSE(graph.has_edge(0, 1));
+  // Pieces of at most 4 x 0.05 = 0.2: five per row, four new vertices each, on the row.
+  CHECK(graph.vertex_count() == 5 + 8);
+  CHECK(graph.edge_count() == 5 + 5 + 1);
+  for (const Edge& e : graph.edges()) {
+    CHECK((positions[e.first] - positions[e.second]).norm() <= 0.2f + 1e-5f);
+    CHECK(positions[e.first][1] == 0.0f);
+  }
+  // Factor 0 keeps every edge.
+  LongEdgeParameters off;
+  off.factor = 0;
+  FeatureGraph kept = cut;
+  CHECK(cut_edges_across_empty_space(kept, cut_positions, points, point_spacing,
+                                     segment_spacing, off) == 0);
+  CHECK(kept.edge_count() == cut.edge_count());
 }
 
 TEST_CASE("empty space: the spacing of a segment is its points' mean 1-ring distance") {

@@ -3,48 +3,224 @@
 
 #include "featurelines/errors.h"
 
+#include <nanoflann.hpp>
+
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 namespace featurelines {
 
-std::vector<double> segment_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings,
-                                    const Segmentation& segmentation) {
+std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings) {
   const std::size_t n = points.size();
-  if (one_rings.size() != n || segmentation.segment_of_point.size() != n)
-    throw InvalidInput("segment_spacing: one 1-ring and one segment per point are needed");
-  std::vector<double> sum(segmentation.segment_count(), 0.0);
-  std::vector<Index> count(segmentation.segment_count(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  if (one_rings.size() != n) throw InvalidInput("point_spacing: one 1-ring per point is needed");
+  std::vector<double> spacing(n, 0.0);
+  const std::int64_t count = std::int64_t(n);
+#pragma omp parallel for schedule(static) if (count > 100000)
+  for (std::int64_t j = 0; j < count; ++j) {
+    const std::size_t i = std::size_t(j);
     const IndexRange ring = one_rings[i];
     if (ring.empty()) continue;
     double d = 0;
     for (Index q : ring) d += (points[q] - points[i]).norm();
+    spacing[i] = d / double(ring.size());
+  }
+  return spacing;
+}
+
+std::vector<double> segment_spacing(const std::vector<double>& point_spacing,
+                                    const Segmentation& segmentation) {
+  const std::size_t n = point_spacing.size();
+  if (segmentation.segment_of_point.size() != n)
+    throw InvalidInput("segment_spacing: one spacing and one segment per point are needed");
+  std::vector<double> sum(segmentation.segment_count(), 0.0);
+  std::vector<Index> count(segmentation.segment_count(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(point_spacing[i] > 0)) continue;
     const Index s = segmentation.segment_of_point[i];
-    sum[s] += d / double(ring.size());
+    sum[s] += point_spacing[i];
     ++count[s];
   }
   for (std::size_t s = 0; s < sum.size(); ++s) sum[s] = count[s] ? sum[s] / count[s] : 0.0;
   return sum;
 }
 
-std::size_t remove_long_edges(FeatureGraph& graph, const std::vector<Vec3>& positions,
-                              const std::vector<double>& spacing, double factor) {
-  if (!(factor > 0)) return 0;
-  const auto spacing_of = [&](Index v) {
-    if (v < spacing.size()) return spacing[v];
-    double s = 0;
-    for (Index w : graph.neighbors(v))
-      if (w < spacing.size()) s = std::max(s, spacing[w]);
-    return s;
+std::vector<double> segment_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings,
+                                    const Segmentation& segmentation) {
+  if (one_rings.size() != points.size() || segmentation.segment_of_point.size() != points.size())
+    throw InvalidInput("segment_spacing: one 1-ring and one segment per point are needed");
+  return segment_spacing(point_spacing(points, one_rings), segmentation);
+}
+
+// The tree holds the points with a spacing (the outliers set aside have none).
+struct SampledSpace::Tree {
+  struct Adaptor {
+    const std::vector<Vec3>& points;
+    const std::vector<Index>& ids;
+    std::size_t kdtree_get_point_count() const { return ids.size(); }
+    float kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[ids[i]][dim]; }
+    template <class BoundingBox>
+    bool kdtree_get_bbox(BoundingBox&) const {
+      return false;
+    }
   };
-  std::vector<Edge> long_edges;
-  for (const Edge& e : graph.edges()) {
-    const double local = std::max(spacing_of(e.first), spacing_of(e.second));
-    if (local > 0 && (positions[e.first] - positions[e.second]).norm() > factor * local)
-      long_edges.push_back(e);
+  using Index3 = nanoflann::KDTreeSingleIndexAdaptor<
+      nanoflann::L2_Simple_Adaptor<float, Adaptor, double>, Adaptor, 3, std::uint32_t>;
+
+  std::vector<Index> ids;
+  Adaptor adaptor;
+  Index3 index;
+  Tree(const std::vector<Vec3>& points, std::vector<Index> surface)
+      : ids(std::move(surface)),
+        adaptor{points, ids},
+        index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    index.buildIndex();
   }
-  for (const Edge& e : long_edges) graph.remove_edge(e.first, e.second);
-  return long_edges.size();
+};
+
+SampledSpace::SampledSpace(const std::vector<Vec3>& points,
+                           const std::vector<double>& point_spacing,
+                           const std::vector<Box>& boxes)
+    : points_(points), spacing_(point_spacing) {
+  if (point_spacing.size() != points.size())
+    throw InvalidInput("SampledSpace: one spacing per point is needed");
+  // A coarse grid of cells over the boxes' union marks where points are wanted.
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, widest = 0;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      const double l = std::min(boxes[i].a[d], boxes[i].b[d]) - boxes[i].margin;
+      const double h = std::max(boxes[i].a[d], boxes[i].b[d]) + boxes[i].margin;
+      lo[d] = i == 0 ? l : std::min(lo[d], l);
+      hi[d] = i == 0 ? h : std::max(hi[d], h);
+      widest = std::max(widest, boxes[i].margin);
+    }
+  std::vector<Index> surface;
+  if (!boxes.empty()) {
+    constexpr int kMaxCells = 128;
+    const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double cell = std::max({widest, extent / kMaxCells, 1e-300});
+    int dims[3];
+    for (int d = 0; d < 3; ++d)
+      dims[d] = std::min(kMaxCells, int((hi[d] - lo[d]) / cell) + 1);
+    const auto cell_of = [&](double x, int d) {
+      return std::min(dims[d] - 1, std::max(0, int((x - lo[d]) / cell)));
+    };
+    std::vector<char> marked(std::size_t(dims[0]) * dims[1] * dims[2], 0);
+    for (const Box& box : boxes) {
+      int from[3], to[3];
+      for (int d = 0; d < 3; ++d) {
+        from[d] = cell_of(std::min(box.a[d], box.b[d]) - box.margin, d);
+        to[d] = cell_of(std::max(box.a[d], box.b[d]) + box.margin, d);
+      }
+      for (int x = from[0]; x <= to[0]; ++x)
+        for (int y = from[1]; y <= to[1]; ++y)
+          for (int z = from[2]; z <= to[2]; ++z)
+            marked[(std::size_t(x) * dims[1] + y) * dims[2] + z] = 1;
+    }
+    for (Index i = 0; i < Index(points.size()); ++i) {
+      if (!(point_spacing[i] > 0)) continue;
+      const Vec3& p = points[i];
+      if (p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1] || p[2] < lo[2] ||
+          p[2] > hi[2])
+        continue;
+      if (marked[(std::size_t(cell_of(p[0], 0)) * dims[1] + cell_of(p[1], 1)) * dims[2] +
+                 cell_of(p[2], 2)])
+        surface.push_back(i);
+    }
+  }
+  tree_ = std::make_unique<Tree>(points, std::move(surface));
+}
+
+SampledSpace::~SampledSpace() = default;
+
+bool SampledSpace::segment_is_sampled(const Vec3& a, const Vec3& b, double step) const {
+  if (tree_->ids.empty()) return false;
+  const double length = (b - a).norm();
+  const int probes = std::max(1, int(std::ceil(length / std::max(step, 1e-300))));
+  for (int s = 0; s <= probes; ++s) {
+    const float t = float(s) / float(probes);
+    const Vec3 q = a + (b - a) * t;
+    const float query[3] = {q[0], q[1], q[2]};
+    std::uint32_t nearest = 0;
+    double d2 = 0;
+    nanoflann::KNNResultSet<double, std::uint32_t> result(1);
+    result.init(&nearest, &d2);
+    tree_->index.findNeighbors(result, query, nanoflann::SearchParams());
+    const double reach = 2 * spacing_[tree_->ids[nearest]];
+    if (d2 > reach * reach) return false;
+  }
+  return true;
+}
+
+namespace {
+
+double local_spacing(const FeatureGraph& graph, const std::vector<double>& spacing, Index v) {
+  if (v < spacing.size()) return spacing[v];
+  double s = 0;
+  for (Index w : graph.neighbors(v))
+    if (w < spacing.size()) s = std::max(s, spacing[w]);
+  return s;
+}
+
+}  // namespace
+
+std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>& positions,
+                                         const std::vector<Vec3>& points,
+                                         const std::vector<double>& point_spacing,
+                                         const std::vector<double>& segment_spacing,
+                                         const LongEdgeParameters& parameters) {
+  if (!(parameters.factor > 0)) return 0;
+  if (positions.size() < graph.slot_count())
+    throw InvalidInput("cut_edges_across_empty_space: one position per vertex slot is needed");
+  std::vector<Edge> candidates, cut, split;
+  std::vector<double> candidate_local, split_local;
+  std::vector<SampledSpace::Box> boxes;
+  for (const Edge& e : graph.edges()) {
+    // The finer end decides, with a margin of 2: the 1-ring spacing of a segment averages
+    // its points' and exceeds the spacing by area where the points line up along scan
+    // lines (measured on the real scans against bench/degrade.cpp's r_8 sqrt(pi / 8)).
+    const double sa = local_spacing(graph, segment_spacing, e.first);
+    const double sb = local_spacing(graph, segment_spacing, e.second);
+    const double finer = std::min(sa, sb) > 0 ? std::min(sa, sb) : std::max(sa, sb);
+    const double local = 0.5 * finer;
+    const Vec3& a = positions[e.first];
+    const Vec3& b = positions[e.second];
+    if (!(local > 0) || !((a - b).norm() > parameters.factor * local)) continue;
+    candidates.push_back(e);
+    candidate_local.push_back(local);
+    // The probes reach twice a point's spacing; a point 8 local spacings off is no help.
+    boxes.push_back({a, b, 8 * std::max(sa, sb)});
+  }
+  if (candidates.empty()) return 0;
+  const SampledSpace space(points, point_spacing, boxes);
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const Edge& e = candidates[i];
+    if (space.segment_is_sampled(positions[e.first], positions[e.second], candidate_local[i])) {
+      if (parameters.split_sampled) {
+        split.push_back(e);
+        split_local.push_back(candidate_local[i]);
+      }
+    } else {
+      cut.push_back(e);
+    }
+  }
+  for (const Edge& e : cut) graph.remove_edge(e.first, e.second);
+  for (std::size_t i = 0; i < split.size(); ++i) {
+    const Edge& e = split[i];
+    const Vec3 a = positions[e.first], b = positions[e.second];
+    const int pieces = int(std::ceil((a - b).norm() / (parameters.factor * split_local[i])));
+    graph.remove_edge(e.first, e.second);
+    Index previous = e.first;
+    for (int p = 1; p < pieces; ++p) {
+      const Index v = graph.add_slot();
+      if (positions.size() <= v) positions.resize(v + 1);
+      positions[v] = a + (b - a) * (float(p) / float(pieces));
+      graph.add_edge(previous, v);
+      previous = v;
+    }
+    graph.add_edge(previous, e.second);
+  }
+  return cut.size();
 }
 
 }  // namespace featurelines

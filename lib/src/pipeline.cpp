@@ -166,6 +166,17 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   report.g_grown_wrong_endings = size_of(graph);
 
   graph = grow_and_connect(std::move(graph), g_all, large_neighbors, gp.max_new_edge_factor);
+  // Ours (issue 12): no edge across empty space, from here on (empty_space.h).
+  const std::vector<double> spacing_of_point = point_spacing(points, step1.one_rings);
+  const std::vector<double> spacing_of_segment =
+      segment_spacing(spacing_of_point, step1.segmentation);
+  LongEdgeParameters long_edges;
+  long_edges.factor = pp.enabled ? pp.max_edge_spacings : 0.0;
+  {
+    std::vector<Vec3> at = g_all.representative_point;
+    cut_edges_across_empty_space(graph, at, points, spacing_of_point, spacing_of_segment,
+                                 long_edges);
+  }
   report.seconds_grow_connect = clock.next(0.97, "G_clean");
   report.g_grown = size_of(graph);
 
@@ -200,6 +211,8 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
     GapClosingParameters closing;
     closing.max_gap = pp.gap_closing_factor * median_edge_length(graph, positions);
     graph = close_gaps(std::move(graph), positions, closing);
+    cut_edges_across_empty_space(graph, positions, points, spacing_of_point, spacing_of_segment,
+                                 long_edges);
     graph = clean_up(std::move(graph), cleaning);
     graph = slide_junctions_to_corners(std::move(graph), positions);
     graph = remove_spikes_at_junctions(std::move(graph), positions, pp.max_spike_angle_degrees);
@@ -208,10 +221,12 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
     crease_angles = measure_crease_angles(graph, points, step1, g_all.is_large, crease_test);
   }
   if (pp.enabled && pp.max_edge_spacings > 0) {
-    // Ours (issue 12): no edge across empty space.
-    const std::vector<double> spacing =
-        segment_spacing(points, step1.one_rings, step1.segmentation);
-    if (remove_long_edges(graph, positions, spacing, pp.max_edge_spacings) > 0)
+    // Ours (issue 12): no edge across empty space; a long edge over the surface is split,
+    // so that no output edge is longer than max_edge_spacings.
+    LongEdgeParameters last = long_edges;
+    last.split_sampled = true;
+    if (cut_edges_across_empty_space(graph, positions, points, spacing_of_point,
+                                     spacing_of_segment, last) > 0)
       graph = clean_up(std::move(graph), cleaning);
   }
   // Ours (issue 12): the border of the scanned region is no crease.

@@ -1,26 +1,74 @@
-// Ours, at the end of step 7 (issue 12): no line edge may cross empty space. Grow and
-// connect and the gap closing measure their limits in median edge lengths of the whole
-// graph; where the density varies, or across a hole or between two objects of a scan, an
-// edge that is short by that measure can still jump many local sample spacings.
+// Ours (issue 12): no line edge may cross empty space. Grow and connect and the gap
+// closing measure their limits in median edge lengths of the whole graph; where the
+// density varies, or across a hole or between two objects of a scan, an edge that is
+// short by that measure can still jump many local sample spacings. The check runs after
+// grow and connect, after the gap closing and at the end of step 7.
 #pragma once
 
 #include "featurelines/feature_graph.h"
 #include "featurelines/segmentation.h"
 #include "featurelines/types.h"
 
+#include <memory>
 #include <vector>
 
 namespace featurelines {
 
-/// Per segment: the local sample spacing, the mean distance of its points to their 1-ring
-/// neighbours (points without a 1-ring, the outliers, do not count).
+/// Per point: the local sample spacing, the mean distance to its 1-ring neighbours
+/// (0 for a point without a 1-ring: an outlier set aside).
+std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings);
+
+/// Per segment: the mean point spacing of its points that have one.
+std::vector<double> segment_spacing(const std::vector<double>& point_spacing,
+                                    const Segmentation& segmentation);
+/// The same from the 1-rings.
 std::vector<double> segment_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings,
                                     const Segmentation& segmentation);
 
-/// Removes every edge longer than `factor` times the larger local spacing of its two ends
-/// (a vertex that is no segment, a corner made by close_gaps, takes the largest spacing
-/// of its neighbours). Returns the number of edges removed.
-std::size_t remove_long_edges(FeatureGraph& graph, const std::vector<Vec3>& positions,
-                              const std::vector<double>& spacing, double factor);
+/// Where the cloud has surface points: a point of space is sampled when a point with a
+/// spacing (outliers set aside have none) lies within twice its own spacing. Only the
+/// points near the given boxes (each a segment a-b grown by its margin) are searched, so
+/// that the check costs little on a large cloud with few long edges: a probe whose
+/// nearest point lies farther than the margin counts as not sampled.
+class SampledSpace {
+ public:
+  struct Box {
+    Vec3 a, b;
+    double margin;
+  };
+  SampledSpace(const std::vector<Vec3>& points, const std::vector<double>& point_spacing,
+               const std::vector<Box>& boxes);
+  ~SampledSpace();
+  SampledSpace(const SampledSpace&) = delete;
+  SampledSpace& operator=(const SampledSpace&) = delete;
+
+  /// Whether every point of the segment a-b, probed every `step`, is sampled.
+  bool segment_is_sampled(const Vec3& a, const Vec3& b, double step) const;
+
+ private:
+  struct Tree;
+  const std::vector<Vec3>& points_;
+  const std::vector<double>& spacing_;
+  std::unique_ptr<Tree> tree_;
+};
+
+/// What to do with an edge longer than `factor` local spacings (the larger spacing of its
+/// two ends; a vertex that is no segment, a corner made by close_gaps, takes the largest
+/// spacing of its neighbours).
+struct LongEdgeParameters {
+  double factor = 4.0;
+  /// The edge runs over sampled surface all along: split it into pieces no longer than
+  /// `factor` spacings (new vertex slots on the segment) instead of keeping it whole.
+  bool split_sampled = false;
+};
+
+/// Removes every long edge that crosses empty space (see SampledSpace: probed every half
+/// local spacing) and, when asked, splits the others. `positions` grows with the new
+/// vertices. Returns the number of edges removed.
+std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>& positions,
+                                         const std::vector<Vec3>& points,
+                                         const std::vector<double>& point_spacing,
+                                         const std::vector<double>& segment_spacing,
+                                         const LongEdgeParameters& parameters);
 
 }  // namespace featurelines

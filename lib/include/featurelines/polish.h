@@ -49,7 +49,7 @@ struct PolishParameters {
   /// space). 0 keeps every edge. Measured (bench/results): 4 opens loops of the stepped
   /// block and the fandisk, 5 to 8 keep them all; at 8 the clean-suite mean F1 rises
   /// 0.915 -> 0.923, the degraded mean stays 0.93 (at 5 the scan stripes lose 0.04).
-  double max_edge_spacings = 8.0;
+  double max_edge_spacings = 4.0;
   /// Ours (issue 12, data_borders.h): line vertices whose segments lie on the border of
   /// the scanned region (the edge of the view, hole rims, occlusion silhouettes) are no
   /// creases and are dropped. Off by default: measured on the degraded CAD clouds
