@@ -34,11 +34,10 @@ std::size_t remove_border_vertices(FeatureGraph& graph, const DataBorder& border
   if (border.is_border.size() != n || one_rings.size() != n)
     throw InvalidInput("remove_border_vertices: the border belongs to another cloud");
   const std::size_t segments = segmentation.segment_count();
-  // Per segment: points on the border or next to it.
+  // Per segment: its points on the border.
   std::vector<Index> near(segments, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i)
     if (border.is_border[i]) ++near[segmentation.segment_of_point[i]];
-  }
   std::vector<char> on_border(graph.slot_count(), 0);
   std::size_t count = 0;
   for (Index v : graph.vertices())

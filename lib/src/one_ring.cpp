@@ -44,6 +44,15 @@ constexpr double kSquareFraction = 1e3;
 /// being 1e3 times larger), far below any real geometric difference.
 constexpr double kOnLineFraction = 1e-9;
 
+/// The data border (data_borders.h): the centroid of the projected neighbours lies off the
+/// point, away from their widest angular gap, by more than this fraction of their mean
+/// distance (about 0.42 on the straight edge of a uniformly sampled region, near 0 inside
+/// it, and across a scan line, whose neighbours lie along it) ...
+constexpr double kBorderCentroidFraction = 0.25;
+/// ... and they leave an angular gap wider than this (radians, 110 degrees: inside a
+/// uniformly sampled region of 15 neighbours the widest gap is about 80 degrees).
+constexpr double kBorderGap = 110.0 * 3.14159265358979323846 / 180.0;
+
 struct CellVertex {
   double x, y;
   int edge_label;  ///< neighbour slot that made the edge from this vertex to the next; -1: square
@@ -56,14 +65,16 @@ struct Scratch {
   std::vector<CellVertex> cell, clipped;
   std::vector<double> f;  ///< the clip line's function at each cell vertex
   std::vector<Index> ring;
-  /// Whether the last cell reached beyond twice the farthest neighbour: the point is on the
-  /// hull of its projected neighbourhood (the border of the sampled region, data_borders.h).
+  /// Whether the last point is on the border of its projected neighbourhood (the border of
+  /// the sampled region, data_borders.h).
   bool on_hull = false;
+  std::vector<double> angle;
 
   explicit Scratch(std::size_t k)
       // A convex cell gains at most one vertex per clip: 4 + k; the rest is a margin.
       : u(k), v(k), half_r2(k), usable(k), cell(2 * k + 8), clipped(2 * k + 8), f(2 * k + 8) {
     ring.reserve(k);
+    angle.reserve(k);
   }
 };
 
@@ -103,6 +114,7 @@ void one_ring_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors,
   const Vec3& p = points[i];
   const std::size_t k = neighbors.size();
   s.ring.clear();
+  s.on_hull = false;
 
   detail::CovarianceAccumulator acc(p);
   acc.add(p);
@@ -176,7 +188,39 @@ void one_ring_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors,
       cell_r2 = std::max(cell_r2, cell[m].x * cell[m].x + cell[m].y * cell[m].y);
   }
 
-  s.on_hull = cell_r2 > 4 * r2_max;
+  // On the hull: the cell reaches beyond twice the farthest neighbour (a gap of about a
+  // half-turn). That alone also holds beside scan lines; see kBorderCentroidFraction.
+  s.on_hull = false;
+  if (cell_r2 > 4 * r2_max) {
+    double cu = 0, cv = 0, r_sum = 0;
+    std::size_t m = 0;
+    for (std::size_t j = 0; j < k; ++j)
+      if (s.usable[j]) {
+        cu += s.u[j];
+        cv += s.v[j];
+        r_sum += std::sqrt(2 * s.half_r2[j]);
+        ++m;
+      }
+    // The cheap test first: the angles only where the centroid is off.
+    if (m >= 3 && std::sqrt(cu * cu + cv * cv) > kBorderCentroidFraction * r_sum) {
+      s.angle.clear();
+      for (std::size_t j = 0; j < k; ++j)
+        if (s.usable[j]) s.angle.push_back(std::atan2(s.v[j], s.u[j]));
+      std::sort(s.angle.begin(), s.angle.end());
+      constexpr double kTwoPi = 2 * 3.14159265358979323846;
+      double gap = s.angle.front() + kTwoPi - s.angle.back(), gap_from = s.angle.back();
+      for (std::size_t j = 1; j < s.angle.size(); ++j)
+        if (s.angle[j] - s.angle[j - 1] > gap) {
+          gap = s.angle[j] - s.angle[j - 1];
+          gap_from = s.angle[j - 1];
+        }
+      // The centroid must lie off on the far side of the gap: along a scan line the
+      // neighbours leave a half-turn empty beside it, and their centroid is off along it.
+      const double middle = gap_from + gap / 2;
+      const double inward = -(cu * std::cos(middle) + cv * std::sin(middle));
+      s.on_hull = gap > kBorderGap && inward > kBorderCentroidFraction * r_sum;
+    }
+  }
   const double short2 = kShortEdgeFraction * kShortEdgeFraction * r2_near;
   for (std::size_t m = 0; m < n; ++m) {
     const CellVertex& a = cell[m];
