@@ -29,6 +29,8 @@ find_package(nanoflann REQUIRED)
 find_package(OpenMP REQUIRED)
 
 add_subdirectory(lib)
+# Shapes, sampling and scoring for the tests, benchmarks and samples (not installed).
+add_subdirectory(support)
 if(FEATURELINES_BUILD_APPS)
   add_subdirectory(apps)
 endif()

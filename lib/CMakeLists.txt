@@ -1,45 +1,45 @@
 # The point-cloud readers, on their own list: the fuzzers (tests/fuzz) compile them alone.
 set(FEATURELINES_READER_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/input.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/ply.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/off.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/obj.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/text.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/readers/las.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/readers/input.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/readers/ply.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/readers/off.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/readers/obj.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/readers/text.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/readers/las.cpp
   CACHE INTERNAL "")
 
 # The library: one source per stage of Algorithm 1, plus I/O and the composed pipeline.
 add_library(featurelines
   ${FEATURELINES_READER_SOURCES}
-  src/large_buffers.cpp
-  src/knn.cpp
-  src/one_ring.cpp
-  src/normals.cpp
-  src/region_growing.cpp
-  src/segmentation.cpp
-  src/outliers.cpp
-  src/data_borders.cpp
-  src/empty_space.cpp
-  src/peel_boundaries.cpp
-  src/segment_graph.cpp
-  src/feature_graph.cpp
-  src/pruned_mst.cpp
-  src/prune_branches.cpp
-  src/grow_connect.cpp
-  src/close_gaps.cpp
-  src/clean_up.cpp
-  src/crease_test.cpp
-  src/refine_vertices.cpp
+  src/internal/large_buffers.cpp
+  src/internal/knn.cpp
+  src/internal/openmesh_instances.cpp
+  src/segmentation/one_ring.cpp
+  src/segmentation/normals.cpp
+  src/segmentation/region_growing.cpp
+  src/segmentation/segmentation.cpp
+  src/segmentation/outliers.cpp
+  src/segmentation/peel_boundaries.cpp
+  src/graph/segment_graph.cpp
+  src/graph/feature_graph.cpp
+  src/graph/pruned_mst.cpp
+  src/graph/prune_branches.cpp
+  src/graph/grow_connect.cpp
+  src/graph/clean_up.cpp
+  src/polish/close_gaps.cpp
+  src/polish/data_borders.cpp
+  src/polish/empty_space.cpp
+  src/polish/crease_test.cpp
+  src/polish/refine_vertices.cpp
   src/parameters.cpp
   src/pipeline.cpp
-  src/report.cpp
-  src/polylines.cpp
-  src/face_loops.cpp
-  src/io.cpp
-  src/write_lines.cpp
-  src/output_files.cpp
-  src/report_json.cpp
-  src/openmesh_instances.cpp
+  src/io/report.cpp
+  src/io/polylines.cpp
+  src/io/face_loops.cpp
+  src/io/io.cpp
+  src/io/write_lines.cpp
+  src/io/output_files.cpp
+  src/io/report_json.cpp
 )
 add_library(featurelines::featurelines ALIAS featurelines)
 # featurelines/version.h, from the project's VERSION (the one place the version is written).
@@ -58,28 +58,18 @@ target_compile_options(featurelines PRIVATE -Wall -Wextra)
 # reports -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec2f>::push_back wherever it
 # is instantiated: types.h declares it extern, and this one file instantiates it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/openmesh_instances.cpp
+  set_source_files_properties(src/internal/openmesh_instances.cpp
     PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 
-# Support for tests and benchmarks: shapes, surface sampling, scoring. Not the algorithm.
-add_library(featurelines_tools
-  src/tools/sampling.cpp
-  src/tools/shapes.cpp
-  src/tools/evaluation.cpp
-)
-target_link_libraries(featurelines_tools PUBLIC featurelines PRIVATE Eigen3::Eigen nanoflann::nanoflann)
-target_compile_options(featurelines_tools PRIVATE -Wall -Wextra)
-
-# The installed package: the library, its public headers (not the tools), and a CMake
+# The installed package: the library, its public headers, and a CMake
 # package so that find_package(featurelines 0.1 REQUIRED) gives featurelines::featurelines.
 include(CMakePackageConfigHelpers)
 set(FEATURELINES_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/featurelines")
 install(TARGETS featurelines EXPORT featurelinesTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(DIRECTORY include/featurelines DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        COMPONENT development
-        PATTERN tools EXCLUDE)
+        COMPONENT development)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/featurelines/version.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featurelines COMPONENT development)
 install(EXPORT featurelinesTargets NAMESPACE featurelines::

@@ -18,8 +18,8 @@
 #include "featurelines/polish.h"
 #include "featurelines/segmentation.h"
 
-#include "cloud_checks.h"
-#include "large_buffers.h"
+#include "internal/cloud_checks.h"
+#include "internal/large_buffers.h"
 
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 #include <omp.h>

@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 add_library(featurelines_fuzz_readers STATIC ${FEATURELINES_READER_SOURCES}
-            ${PROJECT_SOURCE_DIR}/lib/src/large_buffers.cpp)
+            ${PROJECT_SOURCE_DIR}/lib/src/internal/large_buffers.cpp)
 target_include_directories(featurelines_fuzz_readers PUBLIC
   ${PROJECT_SOURCE_DIR}/lib/include ${PROJECT_SOURCE_DIR}/lib/src)
 target_link_libraries(featurelines_fuzz_readers PUBLIC OpenMeshCore)

@@ -2,7 +2,7 @@
 // every input must end in a cloud whose points are finite floats or in IoError; anything
 // else (another exception, a crash, a sanitizer report, a hang, a memory blow-up) is a find.
 #include "featurelines/errors.h"
-#include "readers/readers.h"
+#include "io/readers/readers.h"
 
 #include <cmath>
 #include <cstdint>

@@ -13,7 +13,7 @@
 // OpenMesh's meshes carry a Vec2f texture-coordinate property, and GCC 12 reports
 // -Wmaybe-uninitialized inside its PropertyT<Vec2f>::push_back (Property.hh, a system header)
 // in every translation unit that instantiates it. It is instantiated once, in the library
-// (lib/src/openmesh_instances.cpp), so no build of ours or of a user's shows the warning.
+// (lib/src/internal/openmesh_instances.cpp), so no build of ours or of a user's shows the warning.
 extern template class OpenMesh::PropertyT<OpenMesh::Vec2f>;
 
 namespace featurelines {

@@ -9,10 +9,10 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
-#include "index_checks.h"
-#include "large_buffers.h"
-#include "local_pca.h"
-#include "spatial_order.h"
+#include "internal/index_checks.h"
+#include "internal/large_buffers.h"
+#include "internal/local_pca.h"
+#include "internal/spatial_order.h"
 
 #include <omp.h>
 

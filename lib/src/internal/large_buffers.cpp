@@ -1,4 +1,4 @@
-#include "large_buffers.h"
+#include "internal/large_buffers.h"
 
 #include <cstdint>
 

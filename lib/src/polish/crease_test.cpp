@@ -3,7 +3,7 @@
 
 #include "featurelines/errors.h"
 
-#include "local_pca.h"
+#include "internal/local_pca.h"
 
 #include <Eigen/Dense>
 

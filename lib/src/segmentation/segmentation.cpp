@@ -5,11 +5,11 @@
 #include "featurelines/errors.h"
 #include "featurelines/outliers.h"
 
-#include "angle_checks.h"
-#include "cloud_checks.h"
-#include "large_buffers.h"
-#include "local_pca.h"
-#include "spatial_order.h"
+#include "internal/angle_checks.h"
+#include "internal/cloud_checks.h"
+#include "internal/large_buffers.h"
+#include "internal/local_pca.h"
+#include "internal/spatial_order.h"
 
 #include <algorithm>
 #include <cmath>

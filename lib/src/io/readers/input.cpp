@@ -1,5 +1,5 @@
 // The bounded byte source of the readers, and checked token conversion.
-#include "readers/input.h"
+#include "io/readers/input.h"
 
 #include "featurelines/errors.h"
 

@@ -8,8 +8,8 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
-#include "large_buffers.h"
-#include "spatial_order.h"
+#include "internal/large_buffers.h"
+#include "internal/spatial_order.h"
 
 #include <nanoflann.hpp>
 #include <omp.h>

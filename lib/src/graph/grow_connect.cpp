@@ -2,9 +2,9 @@
 // and connect algorithm (sections 2.6.1, 2.6.2 and 2.6.4).
 #include "featurelines/grow_connect.h"
 
-#include "branch_search.h"
+#include "graph/branch_search.h"
 #include "featurelines/errors.h"
-#include "graph_checks.h"
+#include "graph/graph_checks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,10 +3,10 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
-#include "angle_checks.h"
-#include "index_checks.h"
-#include "large_buffers.h"
-#include "spatial_order.h"
+#include "internal/angle_checks.h"
+#include "internal/index_checks.h"
+#include "internal/large_buffers.h"
+#include "internal/spatial_order.h"
 
 #include <algorithm>
 

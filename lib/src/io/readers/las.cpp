@@ -1,7 +1,7 @@
 // LAS 1.0-1.4 (ASPRS), uncompressed: the public header block, then the point data records
 // at "offset to point data". Every record format 0-10 starts with the same three int32
 // X Y Z; a coordinate is X * scale + offset. Compressed LAZ is refused with a hint.
-#include "readers/readers.h"
+#include "io/readers/readers.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,9 +4,9 @@
 
 #include "featurelines/errors.h"
 
-#include "file_names.h"
+#include "io/file_names.h"
 
-#include "readers/readers.h"
+#include "io/readers/readers.h"
 
 #include <algorithm>
 #include <cctype>

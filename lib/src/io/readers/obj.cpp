@@ -2,7 +2,7 @@
 // there is exactly one per "v" and no face (a point cloud as MeshLab writes it); with faces
 // a normal belongs to a face corner, not to a vertex. Faces, texture coordinates, groups
 // and materials are not parsed.
-#include "readers/readers.h"
+#include "io/readers/readers.h"
 
 #include <cmath>
 #include <limits>

@@ -4,7 +4,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/segment_graph.h"
 
-#include "index_checks.h"
+#include "internal/index_checks.h"
 
 #include <algorithm>
 #include <cmath>

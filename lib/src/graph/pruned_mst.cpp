@@ -1,7 +1,7 @@
 // Step 3 of Algorithm 1: the pruned minimum spanning tree (sections 2.4 and 3).
 #include "featurelines/pruned_mst.h"
 
-#include "graph_checks.h"
+#include "graph/graph_checks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // OFF (Geomview's object file format, ASCII): the vertices; the faces after them are not
 // read. The variants NOFF (normals), COFF (colours) and STOFF (texture coordinates), and
 // their combinations, add values to each vertex line.
-#include "readers/readers.h"
+#include "io/readers/readers.h"
 
 #include <limits>
 

@@ -7,7 +7,7 @@
 #include "featurelines/io.h"
 #include "featurelines/output_files.h"
 
-#include "file_names.h"
+#include "io/file_names.h"
 
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 

@@ -1,9 +1,9 @@
 // PLY (ASCII, binary little- and big-endian): the "vertex" element's x y z and, when all
 // three are there, nx ny nz. Every other property, list and element is skipped (elements
 // before the vertices) or not read at all (elements after them).
-#include "readers/readers.h"
+#include "io/readers/readers.h"
 
-#include "large_buffers.h"
+#include "internal/large_buffers.h"
 
 #include <algorithm>
 #include <array>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "featurelines/io.h"
-#include "readers/input.h"
+#include "io/readers/input.h"
 
 namespace featurelines::detail {
 

@@ -3,7 +3,7 @@
 
 #include "featurelines/errors.h"
 
-#include "spatial_order.h"
+#include "internal/spatial_order.h"
 
 #include <algorithm>
 #include <cmath>

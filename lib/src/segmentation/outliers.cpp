@@ -3,9 +3,9 @@
 
 #include "featurelines/errors.h"
 
-#include "large_buffers.h"
-#include "local_pca.h"
-#include "spatial_order.h"
+#include "internal/large_buffers.h"
+#include "internal/local_pca.h"
+#include "internal/spatial_order.h"
 
 #include <algorithm>
 #include <cmath>

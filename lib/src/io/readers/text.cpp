@@ -3,7 +3,7 @@
 // The columns come from the caller, from a header line naming them, or from the values:
 // x y z first; three further columns are taken as normals only if they are unit length on
 // every line; anything else is read, checked and not used.
-#include "readers/readers.h"
+#include "io/readers/readers.h"
 
 #include "featurelines/errors.h"
 

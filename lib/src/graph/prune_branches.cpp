@@ -1,7 +1,7 @@
 // Step 4 of Algorithm 1: pruning short branches, Algorithm 2 of the paper (section 2.5).
 #include "featurelines/prune_branches.h"
 
-#include "branch_search.h"
+#include "graph/branch_search.h"
 #include "featurelines/errors.h"
 
 #include <algorithm>

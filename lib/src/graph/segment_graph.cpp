@@ -2,8 +2,8 @@
 #include "featurelines/segment_graph.h"
 
 #include "featurelines/errors.h"
-#include "graph_checks.h"
-#include "spatial_order.h"
+#include "graph/graph_checks.h"
+#include "internal/spatial_order.h"
 
 #include <algorithm>
 #include <array>

@@ -1,0 +1,10 @@
+# Support for tests and benchmarks: shapes, surface sampling, scoring. Not the algorithm,
+# and not in the installed package (tests/install_and_consume.cmake checks that).
+add_library(featurelines_tools
+  src/sampling.cpp
+  src/shapes.cpp
+  src/evaluation.cpp
+)
+target_include_directories(featurelines_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(featurelines_tools PUBLIC featurelines PRIVATE Eigen3::Eigen nanoflann::nanoflann)
+target_compile_options(featurelines_tools PRIVATE -Wall -Wextra)
