@@ -246,15 +246,16 @@ std::vector<ParameterDescriptor> make_table() {
        kReal, 0, 20, false, kAdvanced, {}, FEATURELINES_REAL_FIELD(polish.crease_test_scale)},
       {"polish.max_edge_spacings", "max-edge-spacings", "MaxEdgeSpacings",
        "Max edge (local spacings, 0 = off)", "X", kStep7,
-       "step 7: line edges longer than this many local sample spacings cross empty space and "
-       "are removed; 0 = keep all",
-       "A line edge longer than this many local sample spacings bridges empty space (a hole, "
-       "a gap between scans) and is removed. Lowering it removes more long edges.",
+       "steps 6-7: a line edge longer than this many local sample spacings is removed where "
+       "it crosses empty space and split where it runs over the surface; 0 = keep all",
+       "A line edge longer than this many local sample spacings is checked against the "
+       "points: across empty space (a hole, a gap between scans) it is removed, over the "
+       "surface it is split. Lowering it checks shorter edges.",
        kReal, 0, 1000, false, kAdvanced, {}, FEATURELINES_REAL_FIELD(polish.max_edge_spacings)},
       {"polish.drop_border_lines", "drop-border-lines", "DropBorderLines",
        "Drop lines on the data border", nullptr, kStep7,
        "step 7: line vertices on the border of the scanned region are dropped (off: it also "
-       "drops creases next to scan stripes)",
+       "drops creases where scan stripes end)",
        "Removes line vertices on the border of the scanned region (the edge of the view, "
        "hole rims, occlusion silhouettes), which are no creases.",
        kBoolean, 0, 1, false, kAdvanced, {}, FEATURELINES_WHOLE_FIELD(polish.drop_border_lines)},

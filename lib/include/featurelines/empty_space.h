@@ -42,8 +42,9 @@ class SampledSpace {
   SampledSpace(const SampledSpace&) = delete;
   SampledSpace& operator=(const SampledSpace&) = delete;
 
-  /// Whether every point of the segment a-b, probed every `step`, is sampled.
-  bool segment_is_sampled(const Vec3& a, const Vec3& b, double step) const;
+  /// Whether every point of the segment a-b, probed every `step`, is sampled (has a point
+  /// within twice that point's spacing, or within `reach`).
+  bool segment_is_sampled(const Vec3& a, const Vec3& b, double step, double reach = 0) const;
 
  private:
   struct Tree;
@@ -62,8 +63,8 @@ struct LongEdgeParameters {
   bool split_sampled = false;
 };
 
-/// Removes every long edge that crosses empty space (see SampledSpace: probed every half
-/// local spacing) and, when asked, splits the others. `positions` grows with the new
+/// Removes every long edge that crosses empty space (see SampledSpace: probed every local
+/// spacing, reach `factor` / 2 1-ring spacings of its coarser end) and, when asked, splits the others. `positions` grows with the new
 /// vertices. Returns the number of edges removed.
 std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>& positions,
                                          const std::vector<Vec3>& points,

@@ -44,17 +44,18 @@ struct PolishParameters {
   /// whose arc is shorter than about 2r looks like a crease; creases closer than about 2r
   /// to each other disturb the outer fit.
   double crease_test_scale = 0;
-  /// Ours (issue 12, empty_space.h): at the end of step 7, line edges longer than this
-  /// factor times the local sample spacing of their ends are removed (they cross empty
-  /// space). 0 keeps every edge. Measured (bench/results): 4 opens loops of the stepped
-  /// block and the fandisk, 5 to 8 keep them all; at 8 the clean-suite mean F1 rises
-  /// 0.915 -> 0.923, the degraded mean stays 0.93 (at 5 the scan stripes lose 0.04).
+  /// Ours (issue 12, empty_space.h): after grow and connect, after the gap closing and at
+  /// the end of step 7, a line edge longer than this many local spacings (half the 1-ring
+  /// spacing of its finer end, about the spacing by area on scan lines) is probed against
+  /// the cloud: over empty space it is removed, over the surface it is split at the end
+  /// (no output edge is longer). 0 keeps every edge.
   double max_edge_spacings = 4.0;
   /// Ours (issue 12, data_borders.h): line vertices whose segments lie on the border of
   /// the scanned region (the edge of the view, hole rims, occlusion silhouettes) are no
   /// creases and are dropped. Off by default: measured on the degraded CAD clouds
-  /// (bench/results/degradations.md) it also drops crease vertices next to scan stripes
-  /// (stripes F1 0.93 -> 0.81) and leaves most border lines of the real scans in place.
+  /// (bench/results/degradations.md) it still drops crease vertices where scan stripes end
+  /// at a crease (cube stripes F1 0.95 -> 0.88, fandisk 0.88 -> 0.75) and leaves most border
+  /// lines of the real scans in place (Kinect 38% -> 34% of the line length near the border).
   bool drop_border_lines = false;
 };
 

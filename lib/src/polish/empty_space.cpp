@@ -133,7 +133,8 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
 
 SampledSpace::~SampledSpace() = default;
 
-bool SampledSpace::segment_is_sampled(const Vec3& a, const Vec3& b, double step) const {
+bool SampledSpace::segment_is_sampled(const Vec3& a, const Vec3& b, double step,
+                                      double reach) const {
   if (tree_->ids.empty()) return false;
   const double length = (b - a).norm();
   const int probes = std::max(1, int(std::ceil(length / std::max(step, 1e-300))));
@@ -146,8 +147,8 @@ bool SampledSpace::segment_is_sampled(const Vec3& a, const Vec3& b, double step)
     nanoflann::KNNResultSet<double, std::uint32_t> result(1);
     result.init(&nearest, &d2);
     tree_->index.findNeighbors(result, query, nanoflann::SearchParams());
-    const double reach = 2 * spacing_[tree_->ids[nearest]];
-    if (d2 > reach * reach) return false;
+    const double within = std::max(reach, 2 * spacing_[tree_->ids[nearest]]);
+    if (d2 > within * within) return false;
   }
   return true;
 }
@@ -173,7 +174,7 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
   if (positions.size() < graph.slot_count())
     throw InvalidInput("cut_edges_across_empty_space: one position per vertex slot is needed");
   std::vector<Edge> candidates, cut, split;
-  std::vector<double> candidate_local, split_local;
+  std::vector<double> candidate_local, candidate_reach, split_local;
   std::vector<SampledSpace::Box> boxes;
   for (const Edge& e : graph.edges()) {
     // The finer end decides, with a margin of 2: the 1-ring spacing of a segment averages
@@ -188,6 +189,9 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
     if (!(local > 0) || !((a - b).norm() > parameters.factor * local)) continue;
     candidates.push_back(e);
     candidate_local.push_back(local);
+    // Empty space is a gap wider than about `factor` spacings of the coarser end: between
+    // scan stripes (gaps of 2-3 spacings) a crease runs on.
+    candidate_reach.push_back(0.5 * parameters.factor * std::max(sa, sb));
     // The probes reach twice a point's spacing; a point 8 local spacings off is no help.
     boxes.push_back({a, b, 8 * std::max(sa, sb)});
   }
@@ -195,7 +199,8 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
   const SampledSpace space(points, point_spacing, boxes);
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Edge& e = candidates[i];
-    if (space.segment_is_sampled(positions[e.first], positions[e.second], candidate_local[i])) {
+    if (space.segment_is_sampled(positions[e.first], positions[e.second], candidate_local[i],
+                                 candidate_reach[i])) {
       if (parameters.split_sampled) {
         split.push_back(e);
         split_local.push_back(candidate_local[i]);
