@@ -225,6 +225,9 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
     // so that no output edge is longer than max_edge_spacings.
     LongEdgeParameters last = long_edges;
     last.split_sampled = true;
+    // As measured before the probes (max_edge_spacings 8 then): on the noisy clean suite
+    // the edges beyond twice the limit are false lines across faces.
+    last.remove_beyond = 2 * pp.max_edge_spacings;
     if (cut_edges_across_empty_space(graph, positions, points, spacing_of_point,
                                      spacing_of_segment, last) > 0)
       graph = clean_up(std::move(graph), cleaning);

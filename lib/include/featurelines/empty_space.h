@@ -61,6 +61,9 @@ struct LongEdgeParameters {
   /// The edge runs over sampled surface all along: split it into pieces no longer than
   /// `factor` spacings (new vertex slots on the segment) instead of keeping it whole.
   bool split_sampled = false;
+  /// An edge longer than this many 1-ring spacings of its coarser end goes even over the
+  /// surface (0: none): on noisy clouds such edges are mostly false lines across a face.
+  double remove_beyond = 0;
 };
 
 /// Removes every long edge that crosses empty space (see SampledSpace: probed every local

@@ -187,6 +187,11 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
     const Vec3& a = positions[e.first];
     const Vec3& b = positions[e.second];
     if (!(local > 0) || !((a - b).norm() > parameters.factor * local)) continue;
+    if (parameters.remove_beyond > 0 &&
+        (a - b).norm() > parameters.remove_beyond * std::max(sa, sb)) {
+      cut.push_back(e);
+      continue;
+    }
     candidates.push_back(e);
     candidate_local.push_back(local);
     // Empty space is a gap wider than about `factor` spacings of the coarser end: between
@@ -195,7 +200,10 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
     // The probes reach twice a point's spacing; a point 8 local spacings off is no help.
     boxes.push_back({a, b, 8 * std::max(sa, sb)});
   }
-  if (candidates.empty()) return 0;
+  if (candidates.empty()) {
+    for (const Edge& e : cut) graph.remove_edge(e.first, e.second);
+    return cut.size();
+  }
   const SampledSpace space(points, point_spacing, boxes);
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Edge& e = candidates[i];
