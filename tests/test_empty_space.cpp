@@ -57,6 +57,16 @@ TEST_CASE("empty space: a long edge across the gap goes, a long edge over the po
     CHECK((positions[e.first] - positions[e.second]).norm() <= 0.2f + 1e-5f);
     CHECK(positions[e.first][1] == 0.0f);
   }
+  // Beyond remove_beyond 1-ring spacings of the coarser end an edge goes even over the
+  // points: 0-1 and 2-3 are 10 spacings long.
+  FeatureGraph beyond = cut;
+  std::vector<Vec3> beyond_positions = cut_positions;
+  LongEdgeParameters strict = split;
+  strict.remove_beyond = 5;
+  CHECK(cut_edges_across_empty_space(beyond, beyond_positions, points, point_spacing,
+                                     segment_spacing, strict) == 2);
+  CHECK(beyond.edge_count() == 1);
+  CHECK(beyond.has_edge(0, corner));
   // Factor 0 keeps every edge.
   LongEdgeParameters off;
   off.factor = 0;
