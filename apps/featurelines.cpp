@@ -80,7 +80,14 @@ std::string usage() {
                   "lines, in the format of the extension") +
       option_text("--segments-ply FILE",
                   "the points coloured by segment (binary PLY): smooth (large) segments in "
-                  "random colours, small ones black");
+                  "random colours, small ones black") +
+      "parameters:\n" +
+      option_text("--paper",
+                  "the paper's method: start from the paper's preset (our steps 1b and 7, "
+                  "the outlier test and the scan-line neighbourhoods off, 1-ring normals, "
+                  "the plain mean size, nearest large neighbours, no edge limit; README, "
+                  "\"The paper's method\"); every other parameter flag given, before or "
+                  "after it, still sets its parameter");
   const Parameters defaults;
   std::string section;
   for (const fl::ParameterDescriptor& d : fl::parameter_table()) {
@@ -141,8 +148,17 @@ struct Options {
   Parameters parameters;
 };
 
+/// A parameter flag as given: applied after the preset (--paper or the defaults), so that
+/// a flag overrides the preset wherever it stands on the command line.
+struct ParameterValue {
+  const fl::ParameterDescriptor* descriptor;
+  double value;
+};
+
 Options parse(int argc, char** argv) {
   Options o;
+  bool paper = false;
+  std::vector<ParameterValue> given;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "-h" || arg == "--help") {
@@ -176,7 +192,10 @@ Options parse(int argc, char** argv) {
       }
       return value;
     };
-    if (arg == "--report") {
+    if (arg == "--paper") {
+      no_value();
+      paper = true;
+    } else if (arg == "--report") {
       no_value();
       o.report = true;
     } else if (arg == "-q" || arg == "--quiet") {
@@ -191,7 +210,6 @@ Options parse(int argc, char** argv) {
       o.segments_ply = next_value();
     } else if (arg == "--borders") {
       o.borders = next_value();
-      o.parameters.border_lines = true;
     } else if (arg == "--report-json") {
       o.report_json = next_value();
     } else if (arg == "--output-format") {
@@ -213,17 +231,20 @@ Options parse(int argc, char** argv) {
         throw UsageError{"unknown option '" + arg + "'"};
       try {
         if (d->kind == fl::ParameterKind::boolean && !has_inline_value) {
-          d->set(o.parameters, negated ? 0 : 1);
+          given.push_back({d, negated ? 0.0 : 1.0});
         } else if (negated) {
           throw UsageError{arg + " takes no value"};
         } else {
-          d->set(o.parameters, fl::parse_parameter_value(*d, next_value(), "--" + name));
+          given.push_back({d, fl::parse_parameter_value(*d, next_value(), "--" + name)});
         }
       } catch (const fl::InvalidInput& e) {
         throw UsageError{e.what()};
       }
     }
   }
+  o.parameters = paper ? fl::paper_parameters() : Parameters{};
+  for (const ParameterValue& v : given) v.descriptor->set(o.parameters, v.value);
+  o.parameters.border_lines = !o.borders.empty();
   if (o.input.empty()) throw UsageError{"no input file"};
   if (o.output.empty() && !o.report && o.segments_ply.empty() && o.report_json.empty() &&
       o.borders.empty())

@@ -160,6 +160,16 @@ std::vector<ParameterDescriptor> make_table() {
        "candidates: more and thicker lines.",
        kInteger, 0, kIntMax, false, kBasic, {},
        FEATURELINES_WHOLE_FIELD(graph.large_segment_size)},
+      {"graph.plain_mean_segment_size", "plain-mean-size", "PlainMeanSegmentSize",
+       "Plain mean segment size (paper)", nullptr, kGraphs,
+       "with large-segment-size 0: the threshold is the plain mean segment size (the paper), "
+       "not capped at half the median point's segment size",
+       "With an automatic large segment size: on, the threshold is the mean size of all "
+       "segments, as in the paper; off caps it at half the size of the segment holding the "
+       "median point, so that clouds with exact normals (one segment per face) still have "
+       "small segments.",
+       kBoolean, 0, 1, false, kAdvanced, {},
+       FEATURELINES_WHOLE_FIELD(graph.plain_mean_segment_size)},
       {"graph.large_neighbor_search_depth", "large-neighbor-depth", "LargeNeighborSearchDepth",
        "Large neighbour search depth", "N", kGraphs,
        "steps through small segments when looking for a small segment's large neighbours",
@@ -168,6 +178,16 @@ std::vector<ParameterDescriptor> make_table() {
        "small segments, so more gaps can be closed, at some risk of wrong connections.",
        kInteger, 0, 20, false, kAdvanced, {},
        FEATURELINES_WHOLE_FIELD(graph.large_neighbor_search_depth)},
+      {"graph.nearest_large_neighbors", "nearest-large-neighbors", "NearestLargeNeighbors",
+       "Nearest large neighbours only (paper)", nullptr, kGraphs,
+       "the search for a small segment's large neighbours stops at the first step that finds "
+       "one (the paper's figure 14); off: all within the depth",
+       "On, a small segment's large neighbours are the large segments nearest to it: those "
+       "it touches, or if none, those the nearest small segments touch (the paper's figure "
+       "14). Off collects every large segment within the search depth, which lets grow and "
+       "connect close more gaps but also make more wrong connections.",
+       kBoolean, 0, 1, false, kAdvanced, {},
+       FEATURELINES_WHOLE_FIELD(graph.nearest_large_neighbors)},
       {"graph.long_branch", "long-branch", "LongBranch", "Long branch (edges)", "N", kGraphs,
        "LONG_BRANCH of Algorithms 2 and 3: shorter branches (in edges) are pruned",
        "LONG_BRANCH of the paper: branches shorter than this many edges count as short and "
@@ -393,6 +413,57 @@ void validate(const Parameters& parameters) {
   if (p.crease_test_scale != 0 && p.crease_test_scale < 1)
     throw InvalidInput("parameter polish.crease_test_scale (--crease-test-scale) must be 0 "
                        "(automatic) or in [1, 20] sample spacings");
+}
+
+Parameters paper_parameters() {
+  Parameters p;
+  SegmentationParameters& s = p.segmentation;
+  // 2.2: "The normal vectors are estimated by the PCA analysis of the 1-ring neighbors".
+  s.normals = NormalEstimation::one_ring_pca;
+  // Ours, not in the paper: step 1b, the outlier test, the scan-line neighbourhoods.
+  s.peel_crease_boundaries = false;
+  s.remove_outliers = false;
+  s.adapt_to_scan_lines = false;
+  // 2.2: "we choose a random seed from the points which do not belong to a segment yet";
+  // the reference normal of beta is the seed's normal (grow_regions), the breadth-first
+  // order is the paper's ("first all neighbors of a point are treated").
+  // k, alpha and beta: the paper gives no values ("the threshold angles of the
+  // segmentation step" must be set, 5): ours stay.
+
+  GraphParameters& g = p.graph;
+  // 2.4: "taking the average of all sizes of segments is a good heuristic to separate the
+  // small segments from the larger ones": the plain mean, not our capped one.
+  g.large_segment_size = 0;
+  g.plain_mean_segment_size = true;
+  // 2.6.4: G_large_neighbors "connects each small segment with large neighboring segments,
+  // found by recursively searching the neighboring segments"; figure 14: s, which touches
+  // only small segments, finds n1 and n2 through them, and i2, "completely surrounded by
+  // one large segment", finds "only one large neighbor". Read: a small segment's large
+  // neighbours are the large segments nearest to it in steps through small segments (its
+  // adjacent ones if it has any); the recursion has no depth of its own (the table's
+  // largest). Table 1 (rocker arm): 3409 edges for 2098 small segments, 1.6 each; this
+  // reading gives 1.4, all large segments within 2 steps 2.7.
+  g.nearest_large_neighbors = true;
+  g.large_neighbor_search_depth = 20;
+  // 2.5: "Setting the value of this parameter [LONG_BRANCH] to 5 gave good results".
+  g.long_branch = 5;
+  // 2.4: "weights of edges between small segments are calculated as the inverse of the
+  // distance between the representation points", 3: reciprocal, not Euclidean.
+  g.mst_weights = MstWeights::reciprocal_distance;
+  // 2.6: no length limit on grown or connected edges (the paper accepts "three long
+  // edges" in figure 5).
+  g.max_new_edge_factor = 0;
+  // 2.6.1, 2.6.2 and 2.6.4 as grow_connect.cpp implements them (no option): grow to an
+  // isolated vertex with "two common large neighboring segments" (case 1) before one
+  // that has one common and a pair of neighbouring others (case 2), among equals "the
+  // vertex which maximizes the angle in s between the two incident edges"; grow every
+  // endpoint one step, then connect ("we alternate growing and connecting"), the same
+  // two cases for connecting.
+  // 2.7: "small components ... can be removed": the paper gives no size; ours (5) stays.
+
+  // Step 7 is ours: off gives the paper's G_clean as the result.
+  p.polish.enabled = false;
+  return p;
 }
 
 std::string parameter_markdown_table() {

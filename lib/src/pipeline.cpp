@@ -125,8 +125,9 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   // The outliers' one-point segments are no segments of the surface: not in the mean.
   report.outlier_count = step1.outlier_count;
   const int large_segment_size =
-      gp.large_segment_size != 0
-          ? gp.large_segment_size
+      gp.large_segment_size != 0 ? gp.large_segment_size
+      : gp.plain_mean_segment_size
+          ? int(mean_segment_size(step1.segmentation))
           : int(automatic_large_segment_size(step1.segmentation, step1.outlier_count));
   if (parameters.segmentation.peel_crease_boundaries) {
     BoundaryPeelingParameters peeling;
@@ -136,7 +137,7 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   }
   const SegmentGraph g_all = build_segment_graph(points, step1.one_rings, step1.segmentation,
                                                  large_segment_size);
-  const IndexLists large_neighbors = find_large_neighbors(g_all, gp.large_neighbor_search_depth);
+  const IndexLists large_neighbors = find_large_neighbors(g_all, gp.large_neighbor_search_depth, gp.nearest_large_neighbors);
   report.seconds_g_all = clock.next(0.85, "G_pruned_mst");
   report.segment_count = g_all.vertex_count();
   report.large_segment_size = g_all.large_segment_size;

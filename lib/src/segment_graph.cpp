@@ -161,7 +161,8 @@ SegmentGraph build_segment_graph(const std::vector<Vec3>& points, const IndexLis
   return g;
 }
 
-IndexLists find_large_neighbors(const SegmentGraph& g_all, int search_depth) {
+IndexLists find_large_neighbors(const SegmentGraph& g_all, int search_depth,
+                                bool nearest_only) {
   detail::check_segment_graph(g_all);
   if (search_depth < 0)
     throw InvalidInput("G_large_neighbors: the search depth must be >= 0");
@@ -184,6 +185,9 @@ IndexLists find_large_neighbors(const SegmentGraph& g_all, int search_depth) {
       seen_small[s] = stamp;
       frontier.assign(1, static_cast<Index>(s));
       for (int level = 0; !frontier.empty(); ++level) {
+        // The paper's reading (nearest_only): the search goes one step further only while
+        // nothing large has been found.
+        if (nearest_only && !found.empty()) break;
         next.clear();
         for (Index v : frontier)
           for (Index u : g_all.neighbors[v]) {

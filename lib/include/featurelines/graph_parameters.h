@@ -13,9 +13,22 @@ struct GraphParameters {
   /// Segments with fewer points than this are small (feature candidates). 0 means the
   /// paper's heuristic: the mean size of all segments.
   int large_segment_size = 0;
+  /// With large_segment_size 0: true is the paper's heuristic as it stands, the mean size
+  /// of all segments (section 2.4); false (ours) caps it at half the size of the segment
+  /// holding the median point (automatic_large_segment_size), for exact normals.
+  bool plain_mean_segment_size = false;
   /// How many steps through neighbouring small segments the search for a small segment's
   /// large neighbours may take (the paper searches "recursively" and leaves the depth open).
   int large_neighbor_search_depth = 2;
+  /// The paper's reading of that search (section 2.6.4, "found by recursively searching the
+  /// neighboring segments"; figure 14: s, touching only small segments, finds n1 and n2
+  /// through them, i2 inside one large segment finds only it): a small segment adjacent to
+  /// a large one keeps its adjacent large segments, and the search goes one step further
+  /// only while it has found none (still at most large_neighbor_search_depth steps). false
+  /// (ours): every large segment within the depth. Measured on the rocker arm at 30,132
+  /// points: 1.2 large neighbours per small segment with it (depth 20), 2.7 without (depth
+  /// 2); Table 1 of the paper has 1.6.
+  bool nearest_large_neighbors = false;
   /// LONG_BRANCH of Algorithms 2 and 3: branches shorter than this (in edges) are short.
   int long_branch = 5;
   /// Step 6: connected components with fewer vertices than this are removed as noise.

@@ -31,6 +31,14 @@ struct Parameters {
   bool border_lines = false;
 };
 
+/// The paper's method as the paper describes it (--paper; the MeshLab filter's "The paper's
+/// method"): our steps off (1b, outliers, scan lines, 7), and every open choice of the
+/// paper taken the way its text, figures and Table 1 suggest. Each choice is in
+/// parameters.cpp with the sentence of the paper it rests on; the parameters the paper
+/// gives no value for (k, alpha, beta, the seed, the smallest component) keep our
+/// defaults. bench/results/paper_tables.md compares its graph sizes with Table 1.
+Parameters paper_parameters();
+
 /// Checks every parameter against its range (the ranges of parameter_table.h, and those of
 /// the library-only fields of PolishParameters).
 /// \throw InvalidInput naming the first parameter out of range, with its range.

@@ -52,7 +52,12 @@ SegmentGraph build_segment_graph(const std::vector<Vec3>& points, const IndexLis
 /// small segments, at most `search_depth` steps away; large segments get an empty list.
 /// Depth 0: only the large segments adjacent to the segment itself; depth d: also those
 /// adjacent to a small segment reached in d steps through small segments only.
+/// `nearest_only` (the paper's reading, GraphParameters::nearest_large_neighbors): the
+/// search stops at the first step that finds a large segment, so a small segment that
+/// touches a large one keeps exactly its adjacent large segments, and one inside a band of
+/// small segments takes the large segments nearest to it in steps (figure 14's s).
 /// \throw InvalidInput if search_depth < 0 or g_all is inconsistent.
-IndexLists find_large_neighbors(const SegmentGraph& g_all, int search_depth);
+IndexLists find_large_neighbors(const SegmentGraph& g_all, int search_depth,
+                                bool nearest_only = false);
 
 }  // namespace featurelines
