@@ -41,3 +41,12 @@ if(CGAL_FOUND)
   target_compile_options(featurelines_speed PRIVATE
     -Wno-unused-parameter -Wno-deprecated-declarations)
 endif()
+
+# ---------------------------------------------------------------------------------------
+# The paper's Tables 1 and 2 with the --paper preset (issue 14; bench/paper_tables.cpp,
+# bench/run_paper_tables.sh writes bench/results/paper_tables.md).
+add_executable(featurelines_paper_tables EXCLUDE_FROM_ALL paper_tables.cpp)
+target_link_libraries(featurelines_paper_tables PRIVATE featurelines featurelines_tools)
+target_compile_definitions(featurelines_paper_tables PRIVATE
+  FEATURELINES_DATA_DIR="${FEATURELINES_DATA_DIR}" FEATURELINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(featurelines_paper_tables PRIVATE -Wall -Wextra)

@@ -67,6 +67,7 @@ add_library(featurelines_tools
   src/tools/sampling.cpp
   src/tools/shapes.cpp
   src/tools/evaluation.cpp
+  src/tools/paper_tables.cpp
 )
 target_link_libraries(featurelines_tools PUBLIC featurelines PRIVATE Eigen3::Eigen nanoflann::nanoflann)
 target_compile_options(featurelines_tools PRIVATE -Wall -Wextra)

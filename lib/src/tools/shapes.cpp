@@ -217,6 +217,43 @@ D3 tube_point(double bend, double r, double u, double v) {
   return {rho * std::cos(u), rho * std::sin(u), r * std::sin(v)};
 }
 
+/// Two triangles covering the axis-aligned rectangle [x0, x1] x [y0, y1] at height z,
+/// facing +z if `up`, else -z.
+void add_rectangle(TriangleMesh& mesh, double x0, double x1, double y0, double y1, double z,
+                   bool up) {
+  const Index a = add_ring(mesh, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, z);
+  if (up) {
+    mesh.triangles.push_back({a, a + 1, a + 2});
+    mesh.triangles.push_back({a, a + 2, a + 3});
+  } else {
+    mesh.triangles.push_back({a, a + 2, a + 1});
+    mesh.triangles.push_back({a, a + 3, a + 2});
+  }
+}
+
+/// The rectangle [x0, x1] x [y0, y1] at height z minus the `holes` (axis-aligned
+/// rectangles {x0, x1, y0, y1} inside it), as the rectangles of the grid their sides make.
+/// Vertices are not shared (T-junctions): the triangles only need to cover the surface
+/// for sampling.
+void add_rectangle_with_holes(TriangleMesh& mesh, double x0, double x1, double y0, double y1,
+                              double z, bool up, const std::vector<std::array<double, 4>>& holes) {
+  std::vector<double> xs{x0, x1}, ys{y0, y1};
+  for (const auto& h : holes) {
+    xs.insert(xs.end(), {h[0], h[1]});
+    ys.insert(ys.end(), {h[2], h[3]});
+  }
+  std::sort(xs.begin(), xs.end());
+  std::sort(ys.begin(), ys.end());
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+      if (!(xs[i + 1] > xs[i]) || !(ys[j + 1] > ys[j])) continue;
+      const double cx = (xs[i] + xs[i + 1]) / 2, cy = (ys[j] + ys[j + 1]) / 2;
+      bool in_hole = false;
+      for (const auto& h : holes) in_hole |= cx > h[0] && cx < h[1] && cy > h[2] && cy < h[3];
+      if (!in_hole) add_rectangle(mesh, xs[i], xs[i + 1], ys[j], ys[j + 1], z, up);
+    }
+}
+
 constexpr double kTubeBend = 0.6, kTubeSweep = M_PI;
 
 }  // namespace
@@ -315,6 +352,127 @@ Shape make_shallow_crease(double crease_degrees) {
   roof.add(0.0, ridge, true);
   roof.add(-half_width, side_height, true);
   return extrude("shallow_crease", roof, -0.6, 0.6);
+}
+
+Shape make_phone() {
+  // The body: a 0.5 x 1.0 slab 0.12 thick whose four vertical edges are fillets of radius
+  // 0.08 (no crease there); the outlines of its flat top and bottom are creases.
+  constexpr double w = 0.5, h = 1.0, z0 = -0.06, z1 = 0.06, r = 0.08;
+  constexpr int arc_segments = kCircleSegments / 4;
+  Shape shape;
+  shape.name = "phone";
+  TriangleMesh& mesh = shape.mesh;
+  const double cx[4] = {w / 2 - r, -w / 2 + r, -w / 2 + r, w / 2 - r};
+  const double cy[4] = {h / 2 - r, h / 2 - r, -h / 2 + r, -h / 2 + r};
+  std::vector<P2> outline;
+  for (int corner = 0; corner < 4; ++corner)
+    for (int i = 0; i <= arc_segments; ++i) {
+      const double a = 0.5 * M_PI * (corner + double(i) / arc_segments);
+      outline.push_back({cx[corner] + r * std::cos(a), cy[corner] + r * std::sin(a)});
+    }
+  const std::size_t n = outline.size();
+  const Index bottom = add_ring(mesh, outline, z0), top = add_ring(mesh, outline, z1);
+  add_wall(mesh, bottom, top, n);
+  for (const auto& t : triangulate(outline))
+    mesh.triangles.push_back({bottom + t[0], bottom + t[2], bottom + t[1]});
+  shape.sharp_curves.push_back(ring_curve(mesh, bottom, n));
+  shape.sharp_curves.push_back(ring_curve(mesh, top, n));
+  // The top: the two rounded ends as polygons, the straight band between them as a grid of
+  // rectangles around the buttons. corner 0 = top right, 1 = top left, 2 and 3 below.
+  constexpr double band0 = -0.40, band1 = 0.40;
+  for (int end = 0; end < 2; ++end) {
+    std::vector<P2> cap;
+    const double y = end == 0 ? band0 : band1;
+    cap.push_back({end == 0 ? -w / 2 : w / 2, y});
+    for (int k = 0; k < 2; ++k) {
+      const int corner = end == 0 ? 2 + k : k;
+      for (int i = 0; i <= arc_segments; ++i) {
+        const double a = 0.5 * M_PI * (corner + double(i) / arc_segments);
+        cap.push_back({cx[corner] + r * std::cos(a), cy[corner] + r * std::sin(a)});
+      }
+    }
+    cap.push_back({end == 0 ? w / 2 : -w / 2, y});
+    const Index first = add_ring(mesh, cap, z1);
+    for (const auto& t : triangulate(cap))
+      mesh.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+  }
+  // The buttons: a keypad of 3 x 4 keys 0.1 x 0.07 raised by 0.02 and a wide key above it;
+  // their top outlines (convex) and base outlines (concave) and vertical edges are creases.
+  std::vector<std::array<double, 4>> keys;
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 3; ++col) {
+      const double x = -0.14 + 0.14 * col, y = -0.32 + 0.12 * row;
+      keys.push_back({x - 0.05, x + 0.05, y - 0.035, y + 0.035});
+    }
+  keys.push_back({-0.15, 0.15, 0.17, 0.25});
+  add_rectangle_with_holes(mesh, -w / 2, w / 2, band0, band1, z1, true, keys);
+  constexpr double key_top = z1 + 0.02;
+  for (const auto& k : keys) {
+    const std::vector<P2> ring{{k[0], k[2]}, {k[1], k[2]}, {k[1], k[3]}, {k[0], k[3]}};
+    const Index b = add_ring(mesh, ring, z1), t = add_ring(mesh, ring, key_top);
+    add_wall(mesh, b, t, 4);
+    add_rectangle(mesh, k[0], k[1], k[2], k[3], key_top, true);
+    shape.sharp_curves.push_back(ring_curve(mesh, b, 4));
+    shape.sharp_curves.push_back(ring_curve(mesh, t, 4));
+    for (Index i = 0; i < 4; ++i)
+      shape.sharp_curves.push_back({mesh.vertices[b + i], mesh.vertices[t + i]});
+  }
+  return shape;
+}
+
+Shape make_pump_housing() {
+  // A 1.2 x 0.8 x 0.6 block with two vertical through bores of radius 0.15 at x = +-0.3:
+  // the block's 12 edges and the 4 bore rims are creases.
+  constexpr double w = 1.2, h = 0.8, z0 = -0.3, z1 = 0.3, radius = 0.15, half_cell = 0.25;
+  const double centres[2] = {-0.3, 0.3};
+  Shape shape;
+  shape.name = "pump_housing";
+  TriangleMesh& mesh = shape.mesh;
+  const std::vector<P2> box{{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}};
+  const Index bottom = add_ring(mesh, box, z0), top = add_ring(mesh, box, z1);
+  add_wall(mesh, bottom, top, 4);
+  shape.sharp_curves.push_back(ring_curve(mesh, bottom, 4));
+  shape.sharp_curves.push_back(ring_curve(mesh, top, 4));
+  for (Index i = 0; i < 4; ++i)
+    shape.sharp_curves.push_back({mesh.vertices[bottom + i], mesh.vertices[top + i]});
+  std::vector<std::array<double, 4>> cells;
+  for (double c : centres) cells.push_back({c - half_cell, c + half_cell, -half_cell, half_cell});
+  for (double z : {z0, z1}) {
+    const bool up = z == z1;
+    add_rectangle_with_holes(mesh, -w / 2, w / 2, -h / 2, h / 2, z, up, cells);
+    // Around each bore: the square cell minus the disc, as a strip between the circle and
+    // its radial projection onto the square (which passes through the square's corners:
+    // 128 ring points, a multiple of 8).
+    for (double c : centres) {
+      std::vector<P2> circle_ring, square_ring;
+      for (const P2& p : circle(radius, true)) {
+        circle_ring.push_back({c + p.x, p.y});
+        const double scale = half_cell / std::max(std::abs(p.x), std::abs(p.y));
+        square_ring.push_back({c + p.x * scale, p.y * scale});
+      }
+      const Index in = add_ring(mesh, circle_ring, z), out = add_ring(mesh, square_ring, z);
+      const std::size_t n = circle_ring.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Index j = static_cast<Index>((i + 1) % n), k = static_cast<Index>(i);
+        if (up) {
+          mesh.triangles.push_back({in + k, out + k, out + j});
+          mesh.triangles.push_back({in + k, out + j, in + j});
+        } else {
+          mesh.triangles.push_back({in + k, out + j, out + k});
+          mesh.triangles.push_back({in + k, in + j, out + j});
+        }
+      }
+      shape.sharp_curves.push_back(ring_curve(mesh, in, n));
+    }
+  }
+  // The bore walls, facing the axis (clockwise rings).
+  for (double c : centres) {
+    std::vector<P2> ring;
+    for (const P2& p : circle(radius, false)) ring.push_back({c + p.x, p.y});
+    const Index b = add_ring(mesh, ring, z0), t = add_ring(mesh, ring, z1);
+    add_wall(mesh, b, t, ring.size());
+  }
+  return shape;
 }
 
 std::vector<Shape> all_shapes() {

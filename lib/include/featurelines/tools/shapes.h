@@ -32,7 +32,15 @@ Shape make_rounded_and_sharp_part();
 /// closed thin slab whose other edges are sharp too.
 Shape make_shallow_crease(double crease_degrees = 25.0);
 
-/// All of the above, in a fixed order (the prismatic shapes).
+/// Like the seed paper's phone (Table 1): a 0.5 x 1.0 x 0.12 slab with filleted vertical
+/// edges (no crease) and a keypad of 13 raised rectangular keys on its flat top.
+Shape make_phone();
+/// Like the seed paper's pump (Table 1): a 1.2 x 0.8 x 0.6 block with two vertical through
+/// bores of radius 0.15: 12 straight edges and 4 circular rims.
+Shape make_pump_housing();
+
+/// All of the above but the phone and the pump housing, in a fixed order (the prismatic
+/// shapes).
 std::vector<Shape> all_shapes();
 
 // Curved shapes (issue 11): creases between curved patches, and smooth surfaces with no
