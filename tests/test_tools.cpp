@@ -191,6 +191,24 @@ TEST_CASE("tools: shapes are closed surfaces with consistent sharp curves") {
         sharp_edges_by_dihedral(roof.mesh, 30).size() + 1);  // the ridge is one mesh edge
 }
 
+TEST_CASE("tools: the phone and the pump housing (the paper's Table 1) cover their surface once") {
+  // Their flat faces are grids of rectangles around the keys and bores, with T-junctions:
+  // the area says that every part of the surface is covered exactly once.
+  constexpr double w = 0.5, h = 1.0, r = 0.08, t = 0.12, key = 0.02;
+  const double outline = w * h - (4 - M_PI) * r * r;
+  const double perimeter = 2 * (w + h) - 8 * r + 2 * M_PI * r;
+  const double keys = 12 * 2 * (0.1 + 0.07) * key + 2 * (0.3 + 0.08) * key;
+  const Shape phone = make_phone();
+  CHECK(surface_area(phone.mesh) == Approx(2 * outline + perimeter * t + keys).epsilon(1e-3));
+  CHECK(phone.sharp_curves.size() == 2 + 13 * 6);
+  const Shape pump = make_pump_housing();
+  const double bore = M_PI * 0.15 * 0.15;
+  CHECK(surface_area(pump.mesh) ==
+        Approx(2 * (1.2 * 0.8 - 2 * bore) + 2 * (1.2 + 0.8) * 0.6 + 2 * 2 * M_PI * 0.15 * 0.6)
+            .epsilon(1e-3));
+  CHECK(pump.sharp_curves.size() == 2 + 4 + 4);
+}
+
 TEST_CASE("tools: the scorer") {
   const Shape cube = make_cube();
   const auto truth = sharp_segments(cube);
