@@ -19,6 +19,8 @@ if(FEATURELINES_BUILD_TESTS)
     COMMAND featurelines_mlx basic --check "${PROJECT_SOURCE_DIR}/samples/feature_lines.mlx")
   add_test(NAME meshlab_plugin.script_all_matches_parameter_table
     COMMAND featurelines_mlx all --check "${PROJECT_SOURCE_DIR}/samples/feature_lines_all_parameters.mlx")
+  add_test(NAME meshlab_plugin.script_paper_matches_parameter_table
+    COMMAND featurelines_mlx paper --check "${PROJECT_SOURCE_DIR}/samples/feature_lines_paper.mlx")
 endif()
 
 macro(featurelines_skip_plugin why)

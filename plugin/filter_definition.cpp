@@ -1,6 +1,8 @@
 // The MeshLab filters' names, descriptions, parameter lists and scripts. See the header.
 #include "filter_definition.h"
 
+#include <featurelines/errors.h>
+
 namespace featurelines::meshlab {
 namespace {
 
@@ -58,7 +60,25 @@ std::vector<const ParameterDescriptor*> filter_parameters(FilterVariant variant)
   return out;
 }
 
-std::string filter_script(FilterVariant variant) {
+bool paper_preset_sets(const ParameterDescriptor& d) {
+  return d.get(paper_parameters()) != d.get(Parameters{});
+}
+
+Parameters filter_run_parameters(FilterVariant variant, bool paper_method,
+                                 const std::vector<double>& values) {
+  const std::vector<const ParameterDescriptor*> shown = filter_parameters(variant);
+  if (values.size() != shown.size())
+    throw InvalidInput("the filter has " + std::to_string(shown.size()) + " parameters, got " +
+                       std::to_string(values.size()) + " values");
+  Parameters p = paper_method ? paper_parameters() : Parameters{};
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    check_parameter_value(*shown[i], values[i], "'" + std::string(shown[i]->label) + "'");
+    if (!(paper_method && paper_preset_sets(*shown[i]))) shown[i]->set(p, values[i]);
+  }
+  return p;
+}
+
+std::string filter_script(FilterVariant variant, bool paper_method) {
   const Parameters defaults;
   std::string text = "<!DOCTYPE FilterScript>\n<FilterScript>\n <filter name=\"" +
                      xml_attribute(filter_name(variant)) + "\">\n";
@@ -82,6 +102,10 @@ std::string filter_script(FilterVariant variant) {
           (ColorBySegmentParameter::default_value ? "true" : "false") + "\" description=\"" +
           xml_attribute(ColorBySegmentParameter::label) + "\" tooltip=\"" +
           xml_attribute(ColorBySegmentParameter::tooltip) + "\"/>\n";
+  text += std::string("  <Param name=\"") + PaperMethodParameter::name +
+          "\" type=\"RichBool\" value=\"" + (paper_method ? "true" : "false") +
+          "\" description=\"" + xml_attribute(PaperMethodParameter::label) + "\" tooltip=\"" +
+          xml_attribute(PaperMethodParameter::tooltip) + "\"/>\n";
   return text + " </filter>\n</FilterScript>\n";
 }
 

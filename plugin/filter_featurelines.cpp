@@ -201,6 +201,8 @@ void FilterFeatureLinesPlugin::addParameters(QAction* action, RichParameterList&
   }
   using Colour = fl::meshlab::ColorBySegmentParameter;
   parameters.addParam(RichBool(Colour::name, Colour::default_value, Colour::label, Colour::tooltip));
+  using Paper = fl::meshlab::PaperMethodParameter;
+  parameters.addParam(RichBool(Paper::name, Paper::default_value, Paper::label, Paper::tooltip));
 }
 
 bool FilterFeatureLinesPlugin::applyFilter(QAction* action, MeshDocument& md,
@@ -237,20 +239,20 @@ bool FilterFeatureLinesPlugin::extractFeatureLines(QAction* action, MeshDocument
   if (input == nullptr) return fail(action, "there is no current layer");
 
   // The dialog's values, each checked against the table's range under the label the user
-  // sees; the parameters the filter does not show keep the library's defaults.
-  featurelines::Parameters p;
+  // sees; the parameters the filter does not show keep the library's defaults (or the
+  // paper's preset, filter_run_parameters).
+  std::vector<double> values;
   for (const fl::ParameterDescriptor* d : fl::meshlab::filter_parameters(variantOf(ID(action)))) {
     const QString name = d->meshlab_name;
-    double value = 0;
     switch (d->kind) {
-      case fl::ParameterKind::integer: value = par.getInt(name); break;
-      case fl::ParameterKind::real: value = par.getFloat(name); break;
-      case fl::ParameterKind::boolean: value = par.getBool(name) ? 1 : 0; break;
-      case fl::ParameterKind::choice: value = par.getEnum(name); break;
+      case fl::ParameterKind::integer: values.push_back(par.getInt(name)); break;
+      case fl::ParameterKind::real: values.push_back(par.getFloat(name)); break;
+      case fl::ParameterKind::boolean: values.push_back(par.getBool(name) ? 1 : 0); break;
+      case fl::ParameterKind::choice: values.push_back(par.getEnum(name)); break;
     }
-    fl::check_parameter_value(*d, value, "'" + std::string(d->label) + "'");
-    d->set(p, value);
   }
+  const featurelines::Parameters p = fl::meshlab::filter_run_parameters(
+      variantOf(ID(action)), par.getBool(fl::meshlab::PaperMethodParameter::name), values);
   const bool colorBySegment = par.getBool(fl::meshlab::ColorBySegmentParameter::name);
 
   // The layer's live vertices, in order; `source` remembers where each point came from.

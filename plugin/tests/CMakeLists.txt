@@ -60,6 +60,14 @@ add_test(NAME meshlab_plugin.all_parameters_script_equals_cli
 set_tests_properties(meshlab_plugin.all_parameters_script_equals_cli
   PROPERTIES FIXTURES_REQUIRED "meshlab_prefix;fandisk_cloud" TIMEOUT 900)
 
+add_test(NAME meshlab_plugin.paper_script_equals_cli_paper
+  COMMAND ${_runner} paper --prefix "${_prefix}"
+          --mlx "${PROJECT_SOURCE_DIR}/samples/feature_lines_paper.mlx" --work "${_work}/paper"
+          --cloud "${_cloud}" --cli "$<TARGET_FILE:featurelines_cli>"
+          --checker "$<TARGET_FILE:plugin_check_lines>" --mesh "${_mesh}" --count ${_count})
+set_tests_properties(meshlab_plugin.paper_script_equals_cli_paper
+  PROPERTIES FIXTURES_REQUIRED "meshlab_prefix;fandisk_cloud" TIMEOUT 900)
+
 add_test(NAME meshlab_plugin.bad_input_fails_without_crash
   COMMAND ${_runner} bad --prefix "${_prefix}" --mlx "${_mlx}" --work "${_work}/bad")
 set_tests_properties(meshlab_plugin.bad_input_fails_without_crash

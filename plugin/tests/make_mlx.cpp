@@ -1,11 +1,13 @@
 // Writes or checks the shipped MeshLab scripts, made from the library's parameter table.
 //
-//   featurelines_mlx basic|all              print the script of a filter
-//   featurelines_mlx basic|all --check FILE exit 1 (with the difference) unless FILE is it
+//   featurelines_mlx basic|all|paper              print the script of a filter
+//   featurelines_mlx basic|all|paper --check FILE exit 1 (with the difference) unless FILE is it
+// (paper: the basic filter with "The paper's method" on.)
 //
 // Regenerate samples/*.mlx after a parameter changes:
 //   build/plugin/featurelines_mlx basic > samples/feature_lines.mlx
 //   build/plugin/featurelines_mlx all > samples/feature_lines_all_parameters.mlx
+//   build/plugin/featurelines_mlx paper > samples/feature_lines_paper.mlx
 #include "../filter_definition.h"
 
 #include <cstdio>
@@ -16,13 +18,13 @@
 int main(int argc, char** argv) {
   using featurelines::meshlab::FilterVariant;
   const std::string which = argc > 1 ? argv[1] : "";
-  if ((which != "basic" && which != "all") || (argc != 2 && argc != 4) ||
+  if ((which != "basic" && which != "all" && which != "paper") || (argc != 2 && argc != 4) ||
       (argc == 4 && std::string(argv[2]) != "--check")) {
-    std::fprintf(stderr, "usage: featurelines_mlx basic|all [--check FILE]\n");
+    std::fprintf(stderr, "usage: featurelines_mlx basic|all|paper [--check FILE]\n");
     return 2;
   }
   const std::string script = featurelines::meshlab::filter_script(
-      which == "basic" ? FilterVariant::basic : FilterVariant::all_parameters);
+      which == "all" ? FilterVariant::all_parameters : FilterVariant::basic, which == "paper");
   if (argc == 2) {
     std::fputs(script.c_str(), stdout);
     return 0;

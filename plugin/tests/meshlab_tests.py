@@ -7,6 +7,8 @@ Every case runs the program from a private prefix (scripts/meshlab_prefix.sh) un
   meshlab_tests.py dump   --prefix P --mlx M --work W
   meshlab_tests.py sample --prefix P --mlx M --work W --cloud C.ply --cli CLI
                           --checker CHECK --mesh MESH --count N
+  meshlab_tests.py paper  --prefix P --mlx M --work W --cloud C.ply --cli CLI
+                          --checker CHECK --mesh MESH --count N
   meshlab_tests.py bad    --prefix P --mlx M --work W
   meshlab_tests.py gui    --prefix P --work W --plugin PLUGIN.so [--cloud C.ply]
 
@@ -160,6 +162,32 @@ def case_sample(a):
     return finish()
 
 
+def case_paper(a):
+    """The filter with "The paper's method" on (samples/feature_lines_paper.mlx) gives the
+    lines of the program's --paper: the plugin only switches to the library's preset."""
+    out = os.path.join(a.work, "meshlab_paper_lines.obj")
+    cli_out = os.path.join(a.work, "cli_paper_lines.obj")
+    for f in (out, cli_out):
+        if os.path.exists(f):
+            os.remove(f)
+    status, log = meshlabserver(a.prefix, ["-i", a.cloud, "-s", a.mlx, "-o", out, "-l", "x"],
+                                a.work, "paper.log")
+    check(status == 0 and os.path.exists(out),
+          "meshlabserver applies the paper script (exit %d)" % status)
+    cli = subprocess.run([a.cli, a.cloud, "--paper", "-o", cli_out], cwd=a.work, timeout=600)
+    check(cli.returncode == 0 and os.path.exists(cli_out), "the program's --paper writes %s" % cli_out)
+    if failures:
+        return finish()
+    # Same lines; the paper's G_clean still lies along the fandisk's creases, loosely.
+    cmd = [a.checker, "--mesh", a.mesh, "--count", str(a.count), "--lines", out,
+           "--same-as", cli_out, "--dihedral", "30", "--tau", "2", "--min-recall", "0.5",
+           "--min-precision", "0.5", "--vertex-dihedral", "20", "--max-distance", "1000"]
+    print("$ " + " ".join(cmd), flush=True)
+    checked = subprocess.run(cmd, cwd=a.work, timeout=600)
+    check(checked.returncode == 0, "the paper script's lines equal those of --paper")
+    return finish()
+
+
 def count_obj_edges(path):
     """Edges of an OBJ's l records ("l a b c" is two edges)."""
     count = 0
@@ -281,7 +309,7 @@ def case_gui(a):
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("case", choices=["dump", "sample", "bad", "gui"])
+    parser.add_argument("case", choices=["dump", "sample", "paper", "bad", "gui"])
     parser.add_argument("--prefix", required=True)
     parser.add_argument("--work", required=True)
     parser.add_argument("--mlx")
@@ -298,7 +326,7 @@ def main():
     for name in ("work", "prefix", "mlx", "cloud", "cli", "checker", "mesh", "plugin"):
         if getattr(a, name):
             setattr(a, name, os.path.abspath(getattr(a, name)))
-    return {"dump": case_dump, "sample": case_sample, "bad": case_bad, "gui": case_gui}[a.case](a)
+    return {"dump": case_dump, "sample": case_sample, "paper": case_paper, "bad": case_bad, "gui": case_gui}[a.case](a)
 
 
 if __name__ == "__main__":
