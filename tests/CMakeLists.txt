@@ -31,6 +31,7 @@ set(FEATURELINES_TESTS
   test_readers
   test_reliability
   test_degenerate
+  test_invariance
 )
 # Degenerate input must finish in time proportional to its size: a test that hangs fails
 # by this limit (seconds, also under the sanitizers), never by a timed assertion.
