@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -553,6 +554,42 @@ double rotation_agreement(const std::vector<fl::Vec3>& points, const fl::Paramet
                   bench::lines_agreement(lines, r.lines, tau));
 }
 
+// Ours on a copy of the cloud, `back` mapping its lines onto the cloud: F1 against `lines`,
+// the smaller of the two directions.
+double copy_agreement(const std::vector<fl::Vec3>& copy, const std::function<fl::Vec3(const fl::Vec3&)>& back,
+                      const fl::Parameters& params, const fl::LineMesh& lines, double tau) {
+  fl::Result r = fl::extract_feature_lines(copy, params);
+  for (auto v : r.lines.vertices()) r.lines.set_point(v, back(r.lines.point(v)));
+  return std::min(bench::lines_agreement(r.lines, lines, tau), bench::lines_agreement(lines, r.lines, tau));
+}
+
+// The two controls of the rotation F1 (issue 12): an exact motion, (x, y, z) -> (-z, x, -y),
+// which keeps every bit and changes only the axes (the Morton order, the grid cells, the
+// order of the sums): F1 1 unless a decision depends on the axes; and no motion, every
+// coordinate moved by at most one unit in the last place (seeded): the float rounding a
+// rotation brings, without any rotation.
+double exact_motion_agreement(const std::vector<fl::Vec3>& points, const fl::Parameters& params,
+                              const fl::LineMesh& lines, double tau) {
+  std::vector<fl::Vec3> turned(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    turned[i] = fl::Vec3(-points[i][2], points[i][0], -points[i][1]);
+  return copy_agreement(turned, [](const fl::Vec3& q) { return fl::Vec3(q[1], -q[2], -q[0]); },
+                        params, lines, tau);
+}
+
+double one_ulp_agreement(const std::vector<fl::Vec3>& points, const fl::Parameters& params,
+                         const fl::LineMesh& lines, double tau) {
+  std::vector<fl::Vec3> jittered(points);
+  std::uint64_t state = 0x2545F4914F6CDD1Dull;
+  for (auto& p : jittered)
+    for (int d = 0; d < 3; ++d) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const int step = int((state >> 33) % 3);  // 0, 1, 2: down, stay, up
+      if (step != 1) p[d] = std::nextafter(p[d], step == 0 ? -INFINITY : INFINITY);
+    }
+  return copy_agreement(jittered, [](const fl::Vec3& q) { return q; }, params, lines, tau);
+}
+
 int run_degradations(const Options& o) {
   const auto t_start = Clock::now();
   std::vector<std::string> names = o.cases;
@@ -709,8 +746,9 @@ int run_real_scans(const Options& o) {
   const char* files[] = {"kinect_boxes_mosd_test5.ply", "laser_facade_pcl.ply"};
   std::ostringstream table;
   table << "| scan | points | line vertices | edges | open ends | bridges | longest edge (local spacings) "
-           "| line length (spacings) | within 2 spacings of the border | rotation F1 | vertices rotated | time (s) |\n"
-           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "| line length (spacings) | within 2 spacings of the border | rotation F1 | vertices rotated "
+           "| F1, axes permuted (exact) | F1, 1-ulp jitter | time (s) |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const char* f : files) {
     try {
       const fl::PointCloud cloud = fl::read_point_cloud(o.data + "/" + f);
@@ -720,6 +758,8 @@ int run_real_scans(const Options& o) {
       const bench::TruthFreeChecks c = bench::check_without_truth(cloud.points, res.lines);
       std::size_t moved = 0;
       const double rot = rotation_agreement(cloud.points, o.params, res.lines, 2 * c.median_spacing, &moved);
+      const double exact = exact_motion_agreement(cloud.points, o.params, res.lines, 2 * c.median_spacing);
+      const double ulp = one_ulp_agreement(cloud.points, o.params, res.lines, 2 * c.median_spacing);
       if (!o.lines_dir.empty()) {
         std::filesystem::create_directories(o.lines_dir);
         fl::write_lines_obj(o.lines_dir + "/" + std::string(f).substr(0, std::string(f).size() - 4) + ".obj", res.lines);
@@ -728,7 +768,7 @@ int run_real_scans(const Options& o) {
             << " | " << c.open_ends << " | " << c.bridges << " | " << fixed(c.longest_edge_spacings, 1) << " | "
             << fixed(c.line_length, 0) << " | " << fixed(c.border_length, 0) << " (" 
             << fixed(c.line_length > 0 ? 100 * c.border_length / c.line_length : 0, 1) << "%) | " << fixed(rot)
-            << " | " << moved << " | " << fixed(seconds, 2) << " |\n";
+            << " | " << moved << " | " << fixed(exact) << " | " << fixed(ulp) << " | " << fixed(seconds, 2) << " |\n";
       std::cerr << f << ": " << fl::format_table1(res.report) << " spread " << res.report.spread_ratio << "\n";
     } catch (const std::exception& e) {
       std::cerr << "featurelines_quality: " << f << ": " << e.what() << "\n";
@@ -743,7 +783,10 @@ int run_real_scans(const Options& o) {
         "an edge longer than 4 local spacings or passing farther than 2 local spacings from every "
         "point. Border points: the 16 nearest neighbours, projected into their plane, leave an "
         "angular gap over 100 degrees. Rotation F1: as in degradations.md, tau = 2 median "
-        "spacings. Lengths in median local spacings.\n\n" << table.str();
+        "spacings. Its two controls, same tau: axes permuted (the cloud turned by (x, y, z) -> "
+        "(-z, x, -y), exact in float: only the axes change) and 1-ulp jitter (no motion, every "
+        "coordinate moved to a neighbouring float or kept, seeded: the rounding a rotation "
+        "brings). Lengths in median local spacings.\n\n" << table.str();
   std::cout << table.str();
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
