@@ -4,6 +4,7 @@
 // order of the sums make of it; a general rotation and translation rounds every coordinate,
 // which may flip a decision taken exactly at a threshold, so it is scored at F1 >= 0.99
 // (tolerance 2 mean spacings) against the lines of the unmoved cloud, both directions.
+#include "featurelines/io.h"
 #include "featurelines/pipeline.h"
 #include "featurelines/tools/evaluation.h"
 #include "featurelines/tools/sampling.h"
@@ -82,13 +83,12 @@ double agreement(const std::vector<Vec3>& cloud, const RigidMotion& m, double ta
   return std::min(ab, ba);
 }
 
-}  // namespace
-
-TEST_CASE("invariance: axes permuted and mirrored (an exact motion) give the same lines") {
-  const Shape shape = make_stepped_block();
-  const std::vector<Vec3> cloud = sample_surface(shape.mesh, kPoints, kSeed);
-  // (x, y, z) -> (-z, x, -y): a rotation, exact in float, that changes the Morton order, the
-  // grid cells and the order of every coordinate sum.
+/// The cloud turned by (x, y, z) -> (-z, x, -y): a rotation, exact in float, that changes
+/// the Morton order, the grid cells and the order of every coordinate sum. Same
+/// segmentation point for point (the segment ids follow the input order), same lines up to
+/// the rounding of sums taken in another axis order (the corner solves): every moved-back
+/// vertex within 1e-5 diagonals of one of the unmoved ones.
+void check_exact_motion(const std::vector<Vec3>& cloud) {
   std::vector<Vec3> turned(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i)
     turned[i] = Vec3(-cloud[i][2], cloud[i][0], -cloud[i][1]);
@@ -101,8 +101,6 @@ TEST_CASE("invariance: axes permuted and mirrored (an exact motion) give the sam
   REQUIRE(a.lines.n_edges() > 0);
   CHECK(a.lines.n_vertices() == b.lines.n_vertices());
   CHECK(a.lines.n_edges() == b.lines.n_edges());
-  // Same vertices, up to the rounding of sums taken in another axis order (the corner
-  // solves): every moved-back vertex within 1e-5 diagonals of one of the unmoved ones.
   const double diagonal = bounding_box_diagonal(cloud);
   double worst = 0;
   for (auto v : b.lines.vertices()) {
@@ -112,9 +110,24 @@ TEST_CASE("invariance: axes permuted and mirrored (an exact motion) give the sam
     worst = std::max(worst, nearest);
   }
   INFO("farthest vertex " << worst / diagonal << " diagonals from the unmoved lines");
-  // The segment ids follow the input order, so the segmentation is the same point for point.
   CHECK(a.segment_of_point == b.segment_of_point);
   CHECK(worst <= 1e-5 * diagonal);
+}
+
+}  // namespace
+
+TEST_CASE("invariance: axes permuted and mirrored (an exact motion) give the same lines") {
+  const Shape shape = make_stepped_block();
+  check_exact_motion(sample_surface(shape.mesh, kPoints, kSeed));
+}
+
+TEST_CASE("invariance: the Kinect scan, axes permuted and mirrored, gives the same lines") {
+  const std::string path = FEATURELINES_DATA_DIR "/kinect_boxes_mosd_test5.ply";
+  if (!std::filesystem::exists(path)) {
+    WARN("skipped: " << path << " is missing");
+    return;
+  }
+  check_exact_motion(read_point_cloud(path).points);
 }
 
 TEST_CASE("invariance: a rotated and translated stepped block matches the unmoved lines") {
