@@ -1,7 +1,7 @@
 // Invariance (issue 12): the lines of a rigidly moved cloud are the moved lines of the cloud.
 // An exact motion (axes permuted and mirrored: every coordinate keeps its bits) must give
-// the same lines to the last bit, whatever the Morton order, the grid cells and the axis
-// order of the sums make of it; a general rotation and translation rounds every coordinate,
+// the same segmentation and the same lines (up to the rounding of sums taken in another
+// axis order), whatever the Morton order and the grid cells make of it; a general rotation and translation rounds every coordinate,
 // which may flip a decision taken exactly at a threshold, so it is scored at F1 >= 0.99
 // (tolerance 2 mean spacings) against the lines of the unmoved cloud, both directions.
 #include "featurelines/io.h"
