@@ -4,6 +4,7 @@ add_library(featurelines_tools
   src/sampling.cpp
   src/shapes.cpp
   src/evaluation.cpp
+  src/paper_tables.cpp
 )
 target_include_directories(featurelines_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(featurelines_tools PUBLIC featurelines PRIVATE Eigen3::Eigen nanoflann::nanoflann)
