@@ -192,29 +192,36 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
       cut.push_back(e);
       continue;
     }
-    candidates.push_back(e);
-    candidate_local.push_back(local);
     // Empty space is a gap wider than about `factor` spacings of the coarser end: between
     // scan stripes (gaps of 2-3 spacings) a crease runs on.
-    candidate_reach.push_back(0.5 * parameters.factor * std::max(sa, sb));
+    const double reach = 0.5 * parameters.factor * std::max(sa, sb);
+    if ((a - b).norm() <= 2 * reach) {
+      // Every probe lies within `reach` of an end, which is on the data: no need to look.
+      if (parameters.split_sampled) {
+        split.push_back(e);
+        split_local.push_back(local);
+      }
+      continue;
+    }
+    candidates.push_back(e);
+    candidate_local.push_back(local);
+    candidate_reach.push_back(reach);
     // The probes reach twice a point's spacing; a point 8 local spacings off is no help.
     boxes.push_back({a, b, 8 * std::max(sa, sb)});
   }
-  if (candidates.empty()) {
-    for (const Edge& e : cut) graph.remove_edge(e.first, e.second);
-    return cut.size();
-  }
-  const SampledSpace space(points, point_spacing, boxes);
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const Edge& e = candidates[i];
-    if (space.segment_is_sampled(positions[e.first], positions[e.second], candidate_local[i],
-                                 candidate_reach[i])) {
-      if (parameters.split_sampled) {
-        split.push_back(e);
-        split_local.push_back(candidate_local[i]);
+  if (!candidates.empty()) {
+    const SampledSpace space(points, point_spacing, boxes);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const Edge& e = candidates[i];
+      if (space.segment_is_sampled(positions[e.first], positions[e.second], candidate_local[i],
+                                   candidate_reach[i])) {
+        if (parameters.split_sampled) {
+          split.push_back(e);
+          split_local.push_back(candidate_local[i]);
+        }
+      } else {
+        cut.push_back(e);
       }
-    } else {
-      cut.push_back(e);
     }
   }
   for (const Edge& e : cut) graph.remove_edge(e.first, e.second);
