@@ -15,6 +15,15 @@ option(FEATURELINES_BUILD_APPS "Build the featurelines command-line program" ON)
 option(FEATURELINES_BUILD_BENCH "Build the benchmarks (the peers need libcgal-dev)" ON)
 option(FEATURELINES_BUILD_PLUGIN "Build the MeshLab 2020.09 filter plugin if MeshLab is found" ON)
 option(FEATURELINES_BUILD_FUZZERS "Build the libFuzzer harnesses of the readers (clang only)" OFF)
+option(FEATURELINES_WERROR "Turn the warnings of our own sources into errors (scripts/test.sh, CI)" OFF)
+
+# The warnings of our own targets (OpenMesh, Eigen, nanoflann, Catch2, Qt and MeshLab are
+# included as system headers, so theirs stay out): target_compile_options(... PRIVATE
+# ${FEATURELINES_WARNINGS}).
+set(FEATURELINES_WARNINGS -Wall -Wextra -Wshadow -Wpedantic)
+if(FEATURELINES_WERROR)
+  list(APPEND FEATURELINES_WARNINGS -Werror)
+endif()
 
 # Real models with ground truth live beside the project, never inside it.
 set(FEATURELINES_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH

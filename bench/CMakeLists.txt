@@ -17,7 +17,7 @@ target_link_libraries(featurelines_quality PRIVATE
   featurelines featurelines_tools Eigen3::Eigen nanoflann::nanoflann)
 target_compile_definitions(featurelines_quality PRIVATE
   FEATURELINES_DATA_DIR="${FEATURELINES_DATA_DIR}")
-target_compile_options(featurelines_quality PRIVATE -Wall -Wextra)
+target_compile_options(featurelines_quality PRIVATE ${FEATURELINES_WARNINGS})
 if(CGAL_FOUND)
   target_link_libraries(featurelines_quality PRIVATE CGAL::CGAL)
   # CGAL's diagonalisation through Eigen, and no CGAL warnings in our build log.
@@ -33,7 +33,7 @@ add_executable(featurelines_speed EXCLUDE_FROM_ALL speed.cpp)
 target_link_libraries(featurelines_speed PRIVATE featurelines featurelines_tools)
 target_compile_definitions(featurelines_speed PRIVATE
   FEATURELINES_DATA_DIR="${FEATURELINES_DATA_DIR}")
-target_compile_options(featurelines_speed PRIVATE -Wall -Wextra)
+target_compile_options(featurelines_speed PRIVATE ${FEATURELINES_WARNINGS})
 if(CGAL_FOUND)
   target_link_libraries(featurelines_speed PRIVATE CGAL::CGAL Eigen3::Eigen)
   target_compile_definitions(featurelines_speed PRIVATE

@@ -12,6 +12,7 @@ set(FEATURELINES_READER_SOURCES
 add_library(featurelines
   ${FEATURELINES_READER_SOURCES}
   src/internal/large_buffers.cpp
+  src/internal/parallel.cpp
   src/internal/knn.cpp
   src/internal/openmesh_instances.cpp
   src/segmentation/one_ring.cpp
@@ -53,7 +54,7 @@ target_include_directories(featurelines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(featurelines
   PUBLIC OpenMeshCore
   PRIVATE Eigen3::Eigen nanoflann::nanoflann OpenMP::OpenMP_CXX)
-target_compile_options(featurelines PRIVATE -Wall -Wextra)
+target_compile_options(featurelines PRIVATE ${FEATURELINES_WARNINGS})
 # OpenMesh, Eigen and nanoflann are system headers (/usr/include, -isystem), yet GCC 12
 # reports -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec2f>::push_back wherever it
 # is instantiated: types.h declares it extern, and this one file instantiates it.

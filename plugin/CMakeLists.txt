@@ -11,7 +11,7 @@
 # where MeshLab is missing, so that the scripts never drift from the table.
 add_library(featurelines_filter_definition STATIC filter_definition.h filter_definition.cpp)
 target_link_libraries(featurelines_filter_definition PUBLIC featurelines)
-target_compile_options(featurelines_filter_definition PRIVATE -Wall -Wextra)
+target_compile_options(featurelines_filter_definition PRIVATE ${FEATURELINES_WARNINGS})
 add_executable(featurelines_mlx tests/make_mlx.cpp)
 target_link_libraries(featurelines_mlx PRIVATE featurelines_filter_definition)
 if(FEATURELINES_BUILD_TESTS)
@@ -94,7 +94,7 @@ target_link_libraries(filter_featurelines PRIVATE
   Qt5::Core Qt5::Gui Qt5::Widgets Qt5::OpenGL Qt5::Xml
   GLEW::GLEW OpenGL::GL
   "${FEATURELINES_MESHLAB_COMMON_LIBRARY}")
-target_compile_options(filter_featurelines PRIVATE -Wall -Wextra)
+target_compile_options(filter_featurelines PRIVATE ${FEATURELINES_WARNINGS})
 # A module may link with unresolved symbols, which would only show when MeshLab loads it
 # (and then silently skips it). Resolve everything at link time instead.
 target_link_options(filter_featurelines PRIVATE -Wl,--no-undefined)

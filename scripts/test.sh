@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 # (under a second when everything is there).
 bash scripts/setup.sh
 # Tests ON explicitly: scripts/demo.sh configures the same build folder without them.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFEATURELINES_BUILD_TESTS=ON
+# WERROR: a new warning in our sources fails the run (and CI, which runs this script).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFEATURELINES_BUILD_TESTS=ON -DFEATURELINES_WERROR=ON
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"

@@ -7,4 +7,4 @@ add_library(featurelines_tools
 )
 target_include_directories(featurelines_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(featurelines_tools PUBLIC featurelines PRIVATE Eigen3::Eigen nanoflann::nanoflann)
-target_compile_options(featurelines_tools PRIVATE -Wall -Wextra)
+target_compile_options(featurelines_tools PRIVATE ${FEATURELINES_WARNINGS})

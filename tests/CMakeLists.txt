@@ -35,10 +35,19 @@ set(FEATURELINES_TESTS
 # Degenerate input must finish in time proportional to its size: a test that hangs fails
 # by this limit (seconds, also under the sanitizers), never by a timed assertion.
 set(FEATURELINES_TEST_TIMEOUT_test_degenerate 120)
+# GCC 12 reports -Wnonnull inside libstdc++'s vector<double>::assign (stl_algobase.h, a
+# memmove of zero bytes from a vector that may be empty) when test_readers.cpp is inlined
+# at -O2: a known false positive of that compiler, no location in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(test_readers.cpp PROPERTIES COMPILE_OPTIONS -Wno-nonnull)
+endif()
 foreach(name IN LISTS FEATURELINES_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE catch_main featurelines featurelines_tools)
+    target_compile_options(${name} PRIVATE ${FEATURELINES_WARNINGS})
+    # lib/src: internal/parallel.h, the tests' override of the parallel threshold.
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
     target_compile_definitions(${name} PRIVATE
       FEATURELINES_DATA_DIR="${FEATURELINES_DATA_DIR}"
       FEATURELINES_RELIABILITY_DIR="${FEATURELINES_RELIABILITY_DIR}"

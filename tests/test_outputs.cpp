@@ -132,7 +132,7 @@ TEST_CASE("outputs: never an input, never two outputs in one file") {
 TEST_CASE("outputs: a failure leaves no output behind") {
   TempDir dir("test_outputs");
   SECTION("a failed --segments-ply (a full device, a missing folder)") {
-    for (const std::string& segments : {"/dev/full", "nofolder/s.ply"}) {
+    for (const char* segments : {"/dev/full", "nofolder/s.ply"}) {
       INFO(segments);
       const Run r = run_program(dir, kCube + " -o lines.obj --report-json r.json --segments-ply " + segments);
       CHECK(r.exit_code == 1);

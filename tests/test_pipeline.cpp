@@ -4,6 +4,7 @@
 #include "featurelines/pipeline.h"
 #include "featurelines/tools/sampling.h"
 #include "featurelines/tools/shapes.h"
+#include "internal/parallel.h"
 
 #include <catch2/catch.hpp>
 
@@ -126,6 +127,33 @@ TEST_CASE("pipeline: the thread count does not change the result") {
   REQUIRE(a.lines.n_edges() == b.lines.n_edges());
   for (auto v : a.lines.vertices()) CHECK(a.lines.point(v) == b.lines.point(v));
   CHECK(a.segment_of_point == b.segment_of_point);
+}
+
+TEST_CASE("pipeline: the parallel paths give the serial result, with 1 and 2 threads") {
+  // The cube has far fewer points than the threshold above which the per-point loops run
+  // in parallel (internal/parallel.h); lowered to 0, every one of them does.
+  Parameters one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const Result serial = extract_feature_lines(cube_cloud(), two);
+  for (const Parameters* p : {&one, &two}) {
+    Result parallel;
+    {
+      const detail::ParallelMinimumForTests everything_parallel(0);
+      parallel = extract_feature_lines(cube_cloud(), *p);
+    }
+    INFO("threads " << p->threads);
+    REQUIRE(parallel.lines.n_vertices() == serial.lines.n_vertices());
+    REQUIRE(parallel.lines.n_edges() == serial.lines.n_edges());
+    for (auto v : serial.lines.vertices()) CHECK(parallel.lines.point(v) == serial.lines.point(v));
+    for (auto e : serial.lines.edges()) {
+      CHECK(parallel.lines.from_vertex_handle(parallel.lines.halfedge_handle(e, 0)) ==
+            serial.lines.from_vertex_handle(serial.lines.halfedge_handle(e, 0)));
+      CHECK(parallel.lines.to_vertex_handle(parallel.lines.halfedge_handle(e, 0)) ==
+            serial.lines.to_vertex_handle(serial.lines.halfedge_handle(e, 0)));
+    }
+    CHECK(parallel.segment_of_point == serial.segment_of_point);
+  }
 }
 
 TEST_CASE("pipeline: polylines") {

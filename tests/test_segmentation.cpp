@@ -6,6 +6,7 @@
 
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
+#include "internal/parallel.h"
 
 #include <omp.h>
 
@@ -493,6 +494,34 @@ TEST_CASE("region growing: a randomly sampled cube has six large segments") {
     const double to_edge = 0.5 - std::abs(double(points[i][axis]));
     INFO("point " << i << " of face " << int(i) / per_face << " in the segment of face " << face);
     REQUIRE(to_edge < 1.5 * spacing);
+  }
+}
+
+TEST_CASE("segmentation: the parallel paths give the serial result, with 1 and 2 threads") {
+  // Below internal/parallel.h's threshold every loop runs serially; lowered to 0, the
+  // parallel paths (block gathers, parallel region growing, k-NN) run on this small cloud.
+  std::vector<Vec3> points = random_cube(500, 4);
+  const std::vector<Vec3> grid = perpendicular_planes(20, 0.1);
+  points.insert(points.end(), grid.begin(), grid.end());
+  SegmentationParameters parameters;
+  parameters.seed = 99;
+  const int threads_before = omp_get_max_threads();
+  const FirstOrderSegmentation serial = segment_point_cloud(points, parameters);
+  std::vector<FirstOrderSegmentation> parallel;
+  {
+    const detail::ParallelMinimumForTests everything_parallel(0);
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      parallel.push_back(segment_point_cloud(points, parameters));
+    }
+  }
+  omp_set_num_threads(threads_before);
+  for (const FirstOrderSegmentation& other : parallel) {
+    REQUIRE(serial.one_rings.offsets == other.one_rings.offsets);
+    REQUIRE(serial.one_rings.items == other.one_rings.items);
+    REQUIRE(same_bits(serial.normals, other.normals));
+    REQUIRE(serial.segmentation.segment_of_point == other.segmentation.segment_of_point);
+    REQUIRE(serial.segmentation.segment_size == other.segmentation.segment_size);
   }
 }
 

@@ -350,7 +350,7 @@ TEST_CASE("output files: all or none, never an input, never twice the same file"
   SECTION("an output equal to the input, by name, by path or by hard link, is refused") {
     fs::create_hard_link(input, dir.file("hard.ply"));
     fs::create_directory(dir.file("sub"));
-    for (const std::string target :
+    for (const std::string& target :
          {input, dir.file("sub/../cloud.ply"), dir.file("hard.ply")}) {
       INFO(target);
       OutputFiles files({input});

@@ -10,11 +10,13 @@
 #include <utility>
 #include <vector>
 
-// OpenMesh's meshes carry a Vec2f texture-coordinate property, and GCC 12 reports
-// -Wmaybe-uninitialized inside its PropertyT<Vec2f>::push_back (Property.hh, a system header)
-// in every translation unit that instantiates it. It is instantiated once, in the library
-// (lib/src/internal/openmesh_instances.cpp), so no build of ours or of a user's shows the warning.
+// OpenMesh's meshes carry Vec2f (texture coordinates) and Vec3f (points, normals)
+// properties, and GCC 12 reports -Wmaybe-uninitialized inside their PropertyT<>::push_back
+// (Property.hh, a system header) in every translation unit that instantiates them. They are
+// instantiated once, in the library (lib/src/internal/openmesh_instances.cpp), so no build
+// of ours or of a user's shows the warning.
 extern template class OpenMesh::PropertyT<OpenMesh::Vec2f>;
+extern template class OpenMesh::PropertyT<OpenMesh::Vec3f>;
 
 namespace featurelines {
 

@@ -116,7 +116,7 @@ SegmentGraph build_segment_graph(const std::vector<Vec3>& points, const IndexLis
   constexpr std::size_t kBlock = detail::kPointBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::uint64_t>> block_pairs(blocks);
-#pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > detail::kParallelMinimum)
+#pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > detail::parallel_minimum())
   for (std::int64_t block = 0; block < std::int64_t(blocks); ++block) {
     std::vector<std::uint64_t>& pairs = block_pairs[std::size_t(block)];
     const std::size_t last = std::min(n, std::size_t(block + 1) * kBlock);

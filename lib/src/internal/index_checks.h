@@ -19,7 +19,7 @@ namespace featurelines::detail {
 inline bool all_below(const std::vector<Index>& indices, std::size_t bound) {
   const std::int64_t count = std::int64_t(indices.size());
   Index largest = 0;
-#pragma omp parallel for schedule(static) reduction(max : largest) if (count > kParallelMinimum)
+#pragma omp parallel for schedule(static) reduction(max : largest) if (count > parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i)
     largest = std::max(largest, indices[std::size_t(i)]);
   return count == 0 || std::size_t(largest) < bound;

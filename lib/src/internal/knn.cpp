@@ -42,7 +42,7 @@ struct SquaredDistance {
   using ElementType = float;
   using DistanceType = double;
 
-  explicit SquaredDistance(const PointCloudAdaptor& data) : data(data) {}
+  explicit SquaredDistance(const PointCloudAdaptor& cloud) : data(cloud) {}
 
   double evalMetric(const float* a, std::uint32_t b, std::size_t) const {
     const Vec3& q = data.points[b];
@@ -174,7 +174,7 @@ void radix_sort(std::vector<KeyIndex>& a, int bits) {
   std::vector<KeyIndex> b = detail::large_vector<KeyIndex>(n);
   constexpr int kDigit = 11;
   constexpr std::size_t kBuckets = std::size_t(1) << kDigit;
-  const bool parallel = std::int64_t(n) > detail::kParallelMinimum;
+  const bool parallel = std::int64_t(n) > detail::parallel_minimum();
   const std::size_t chunks = parallel ? std::size_t(std::max(1, omp_get_max_threads())) : 1;
   std::vector<std::size_t> count(chunks * kBuckets);  // [chunk][digit]
   for (int shift = 0; shift < bits; shift += kDigit) {
@@ -388,7 +388,7 @@ class Grid {
 
     std::vector<KeyIndex> keys = detail::large_vector<KeyIndex>(n);
     const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
     for (std::int64_t i = 0; i < count; ++i) {
       std::uint32_t c[3];
       for (int d = 0; d < 3; ++d) {
@@ -404,7 +404,7 @@ class Grid {
     sorted_.resize(n);
     cell_first_.clear();
     cell_key_.clear();
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
     for (std::int64_t i = 0; i < count; ++i) {
       const Vec3& p = points[keys[std::size_t(i)].index];
       sorted_[std::size_t(i)] = {p[0], p[1], p[2], keys[std::size_t(i)].index};
@@ -772,7 +772,7 @@ std::vector<Index> detail::morton_order(const std::vector<Vec3>& points) {
   const std::uint32_t top = (1u << kOrderBits) - 1;
   std::vector<KeyIndex> keys = detail::large_vector<KeyIndex>(n);
   const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i) {
     std::uint32_t c[3];
     for (int d = 0; d < 3; ++d) {

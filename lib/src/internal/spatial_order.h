@@ -5,15 +5,12 @@
 
 #include "featurelines/segmentation.h"
 #include "featurelines/types.h"
+#include "internal/parallel.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace featurelines::detail {
-
-/// Below this many points the cheap per-point loops run on one thread: a parallel region
-/// costs more than it saves there (much more when the cores are shared).
-constexpr std::int64_t kParallelMinimum = 50000;
 
 /// Points per block where per-point results of a parallel loop are gathered per block and
 /// then taken in block order (deterministic for any thread count and schedule): enough

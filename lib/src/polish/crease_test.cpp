@@ -170,8 +170,9 @@ CreaseMeasurement CreaseTest::measure(IndexRange seeds) {
   for (const Gathered& g : gathered) {
     const int side = across(g.normal).dot(split) > 0 ? 1 : 0;
     const Vec3& p = points_[g.point];
-    const Eigen::Vector3d x(double(p[0]) - origin[0], double(p[1]) - origin[1],
-                            double(p[2]) - origin[2]);
+    const Eigen::Vector3d x(static_cast<double>(p[0]) - origin[0],
+                            static_cast<double>(p[1]) - origin[1],
+                            static_cast<double>(p[2]) - origin[2]);
     (g.ring == 0 ? inner[side] : ring_out[side]).add(x, g.normal);
   }
   if (inner[0].count < parameters_.min_side_points || inner[1].count < parameters_.min_side_points)

@@ -221,7 +221,7 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
   std::vector<std::vector<Index>> block_items(blocks);
   std::vector<Index> counts = detail::large_vector<Index>(n);
   if (on_hull) on_hull->assign(n, 0);
-#pragma omp parallel if (n > std::size_t(detail::kParallelMinimum))
+#pragma omp parallel if (n > std::size_t(detail::parallel_minimum()))
   {
     Scratch scratch(k_max);
 #pragma omp for schedule(dynamic, 1)
@@ -246,7 +246,7 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
   for (std::size_t i = 0; i < n; ++i) rings.offsets[i + 1] = rings.offsets[i] + counts[i];
   detail::reserve_large(rings.items, rings.offsets[n]);
   rings.items.resize(rings.offsets[n]);
-#pragma omp parallel for schedule(static) if (n > std::size_t(detail::kParallelMinimum))
+#pragma omp parallel for schedule(static) if (n > std::size_t(detail::parallel_minimum()))
   for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
     std::vector<Index>& items = block_items[std::size_t(b)];
     std::copy(items.begin(), items.end(),

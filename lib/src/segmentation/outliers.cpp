@@ -29,7 +29,7 @@ std::vector<char> find_outliers(const std::vector<Vec3>& points, const IndexList
   // Mean neighbour distance of every point: the local sample spacing it sees.
   std::vector<float> spread = detail::large_vector<float>(n, 0.0f);
   const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i) {
     const IndexRange nb = k_neighbors[std::size_t(i)];
     double sum = 0;
@@ -43,7 +43,7 @@ std::vector<char> find_outliers(const std::vector<Vec3>& points, const IndexList
   const double global = sample.empty() ? 0.0 : double(sample[sample.size() / 2]);
 
   std::vector<char> outlier = detail::large_vector<char>(n, 0);
-#pragma omp parallel if (count > detail::kParallelMinimum)
+#pragma omp parallel if (count > detail::parallel_minimum())
   {
     std::vector<float> around;
 #pragma omp for schedule(static)
@@ -98,7 +98,7 @@ IndexLists without_outliers(const IndexLists& lists, const std::vector<char>& ou
   }
   out.items = detail::large_vector<Index>(out.offsets[n]);
   const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i) {
     if (outlier[std::size_t(i)]) continue;
     Index* o = out.items.data() + out.offsets[std::size_t(i)];

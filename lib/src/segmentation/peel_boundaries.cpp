@@ -38,7 +38,7 @@ std::size_t peel_crease_boundaries(const IndexLists& one_rings, const std::vecto
   constexpr std::size_t kBlock = detail::kPointBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<Index>> peeled_in_block(blocks);
-#pragma omp parallel if (std::int64_t(n) > detail::kParallelMinimum)
+#pragma omp parallel if (std::int64_t(n) > detail::parallel_minimum())
   {
     // The points met within `rings` steps of p: a few dozen, so a list does.
     std::vector<Index> visited, frontier, next;

@@ -36,12 +36,13 @@ class SplitMix64 {
   }
   /// Uniform in [0, range), unbiased (Lemire's multiply-and-reject).
   std::uint64_t below(std::uint64_t range) {
-    unsigned __int128 m = static_cast<unsigned __int128>(next()) * range;
+    __extension__ typedef unsigned __int128 Wide;  // GCC and Clang; __extension__: -Wpedantic
+    Wide m = static_cast<Wide>(next()) * range;
     std::uint64_t low = static_cast<std::uint64_t>(m);
     if (low < range) {
       const std::uint64_t threshold = (0 - range) % range;
       while (low < threshold) {
-        m = static_cast<unsigned __int128>(next()) * range;
+        m = static_cast<Wide>(next()) * range;
         low = static_cast<std::uint64_t>(m);
       }
     }
@@ -81,7 +82,7 @@ std::vector<Index> seed_order(std::size_t n, std::uint64_t seed) {
 IndexLists symmetric_adjacency(const IndexLists& one_rings, const Index* rank) {
   const std::size_t n = one_rings.size();
   const std::int64_t count = std::int64_t(n);
-  const bool parallel = count > detail::kParallelMinimum;
+  const bool parallel = count > detail::parallel_minimum();
   const auto rank_of = [rank](Index q) { return rank ? rank[q] : q; };
   const auto holds = [&one_rings](Index q, Index p) {
     for (Index r : one_rings[q])

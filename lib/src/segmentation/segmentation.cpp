@@ -145,7 +145,7 @@ double median_residual(const std::vector<Vec3>& points, const IndexLists& k_neig
                        const Index* position) {
   const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
   std::vector<double> residual(samples);
-#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::kParallelMinimum / 16)
+#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::parallel_minimum() / 16)
   for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
     const std::size_t input = std::size_t(s) * kNoiseSampleStride;
     const Index at = position ? position[input] : Index(input);
@@ -167,7 +167,7 @@ double median_spread_ratio(const std::vector<Vec3>& points, const IndexLists& k_
                            const Index* position) {
   const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
   std::vector<double> ratio(samples, -1.0);
-#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::kParallelMinimum / 16)
+#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::parallel_minimum() / 16)
   for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
     const std::size_t input = std::size_t(s) * kNoiseSampleStride;
     const Index at = position ? position[input] : Index(input);
@@ -221,10 +221,10 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   }
   std::vector<Vec3> sorted = detail::large_vector<Vec3>(n, Vec3(0, 0, 0));
   const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i) sorted[std::size_t(i)] = points[order[std::size_t(i)]];
   std::vector<Index> position = detail::large_vector<Index>(n);  // input index -> position
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i) position[order[std::size_t(i)]] = Index(i);
 
   IndexLists sorted_rings;
@@ -313,7 +313,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     rings.offsets[i + 1] = rings.offsets[i] + Index(sorted_rings[position[i]].size());
   detail::reserve_large(rings.items, sorted_rings.items.size());
   rings.items.resize(sorted_rings.items.size());
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i) {
     Index* out = rings.items.data() + rings.offsets[std::size_t(i)];
     for (Index q : sorted_rings[position[std::size_t(i)]]) *out++ = order[q];
@@ -323,13 +323,13 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   if (result.normals_used == NormalEstimation::input) {
     detail::reserve_large(sorted_normals, n);
     sorted_normals.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
     for (std::int64_t i = 0; i < count; ++i)
       sorted_normals[std::size_t(i)] = result.normals[order[std::size_t(i)]];
   } else {
     detail::reserve_large(result.normals, n);
     result.normals.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
     for (std::int64_t i = 0; i < count; ++i)
       result.normals[std::size_t(i)] = sorted_normals[position[std::size_t(i)]];
   }
@@ -339,7 +339,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   result.segmentation.segment_size = std::move(grown.segment_size);
   detail::reserve_large(result.segmentation.segment_of_point, n);
   result.segmentation.segment_of_point.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::kParallelMinimum)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i)
     result.segmentation.segment_of_point[std::size_t(i)] =
         grown.segment_of_point[position[std::size_t(i)]];
