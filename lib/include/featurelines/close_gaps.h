@@ -1,4 +1,5 @@
-// Step 5b (ours, not in the paper): closing the gaps that grow and connect leaves.
+// Step 7, item 4 (ours, not in the paper; see polish.h): closing the gaps that grow and
+// connect leaves.
 //
 // Grow and connect only crosses a gap through isolated small segments that share large
 // neighbours. Near corners and along curved rims the lines often stop a few segments short

@@ -1,4 +1,4 @@
-// Step 5b (ours): joining line ends by their direction. See close_gaps.h.
+// Step 7, item 4 (ours): joining line ends by their direction. See close_gaps.h.
 #include "featurelines/close_gaps.h"
 
 #include "featurelines/errors.h"
