@@ -8,7 +8,7 @@
 #pragma once
 
 #include "featurelines/feature_graph.h"
-#include "featurelines/pipeline.h"
+#include "featurelines/mesh.h"
 #include "featurelines/segmentation.h"
 #include "featurelines/types.h"
 

@@ -1,7 +1,7 @@
 // Reading point clouds and writing feature lines.
 #pragma once
 
-#include "featurelines/pipeline.h"
+#include "featurelines/mesh.h"
 #include "featurelines/types.h"
 
 #include <array>

@@ -1,23 +1,15 @@
 // Algorithm 1 of Demarsin et al. 2005 as one call: point cloud in, feature lines out.
 #pragma once
 
+#include "featurelines/mesh.h"
 #include "featurelines/parameters.h"
 #include "featurelines/types.h"
-
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace featurelines {
-
-/// The input container: a point cloud as the vertices of an OpenMesh mesh (faces, if any,
-/// are ignored; vertex normals are used only with NormalEstimation::input).
-using PointCloudMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
-/// The output container: the feature lines as vertices joined by edges, without faces.
-/// Iterate with mesh.edges(); the halfedge circulators are not set up for faceless edges.
-using LineMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
 
 /// Vertices and edges of one graph of Table 1.
 struct GraphSize {
@@ -64,13 +56,6 @@ std::string format_table2(const Report& report);
 
 /// The segment id of a line vertex that represents no segment.
 constexpr Index kNoSegment = ~Index(0);
-
-/// Named vertex properties of Result::lines (OpenMesh::getProperty<VertexHandle, T>):
-/// the segment a line vertex represents (int; -1 for a corner made by close_gaps).
-inline constexpr const char* kLineSegmentProperty = "v:segment";
-/// The crease angle at a line vertex (float, degrees between the normals of the smooth
-/// patches on its two sides), where the pipeline measures it.
-inline constexpr const char* kLineCreaseAngleProperty = "v:crease_angle";
 
 /// The result of a run.
 struct Result {
