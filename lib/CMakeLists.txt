@@ -32,6 +32,7 @@ add_library(featurelines
   src/polish/empty_space.cpp
   src/polish/crease_test.cpp
   src/polish/refine_vertices.cpp
+  src/polish/polish.cpp
   src/parameters.cpp
   src/pipeline.cpp
   src/io/report.cpp

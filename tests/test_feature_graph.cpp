@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <limits>
+#include <stdexcept>
 
 using namespace featurelines;
 using fixtures::make_graph;
@@ -44,12 +45,23 @@ TEST_CASE("feature graph: edges, vertices and counts") {
   }
 }
 
-TEST_CASE("feature graph: bad indices and loops throw") {
+TEST_CASE("feature graph: bad indices and loops are program errors") {
   FeatureGraph g(3);
-  CHECK_THROWS_AS(g.add_vertex(3), InvalidInput);
-  CHECK_THROWS_AS(g.add_edge(0, 7), InvalidInput);
-  CHECK_THROWS_AS(g.add_edge(2, 2), InvalidInput);
-  CHECK_THROWS_AS(g.remove_vertex(9), InvalidInput);
+  // std::logic_error, not InvalidInput (whose message is meant for the user).
+  auto program_error = [](auto&& misuse) {
+    try {
+      misuse();
+    } catch (const InvalidInput&) {
+      return false;
+    } catch (const std::logic_error&) {
+      return true;
+    }
+    return false;
+  };
+  CHECK(program_error([&] { g.add_vertex(3); }));
+  CHECK(program_error([&] { g.add_edge(0, 7); }));
+  CHECK(program_error([&] { g.add_edge(2, 2); }));
+  CHECK(program_error([&] { g.remove_vertex(9); }));
   CHECK(g.edge_count() == 0);
   CHECK(g.vertex_count() == 0);
 }

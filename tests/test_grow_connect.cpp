@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iterator>
 #include <random>
+#include <stdexcept>
 
 using namespace featurelines;
 using fixtures::concat;
@@ -89,7 +90,7 @@ TEST_CASE("wrong endings: two depth-1 edges at a sharp angle lose the longer one
 
 TEST_CASE("wrong endings: bad input throws") {
   const FeatureGraph g = make_graph(3, path({0, 1, 2}));
-  CHECK_THROWS_AS(remove_wrong_endings(g, std::vector<Vec3>(2), 5), InvalidInput);
+  CHECK_THROWS_AS(remove_wrong_endings(g, std::vector<Vec3>(2), 5), std::logic_error);
   CHECK_THROWS_AS(remove_wrong_endings(g, std::vector<Vec3>(3), 0), InvalidInput);
 }
 
@@ -260,7 +261,7 @@ TEST_CASE("grow and connect: connecting endpoints") {
 
 TEST_CASE("grow and connect: bad input throws") {
   const Circle c = circle();
-  CHECK_THROWS_AS(grow_and_connect(FeatureGraph(5), c.g_all, c.large_neighbors), InvalidInput);
+  CHECK_THROWS_AS(grow_and_connect(FeatureGraph(5), c.g_all, c.large_neighbors), std::logic_error);
   CHECK_THROWS_AS(grow_and_connect(FeatureGraph(16), c.g_all, fixtures::lists({{12}})),
                   InvalidInput);
   CHECK_THROWS_AS(grow_and_connect(FeatureGraph(16), c.g_all, c.large_neighbors, -1.0),

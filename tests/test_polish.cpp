@@ -1,9 +1,11 @@
-// Step 7 (ours): refine_vertices, merge_close_vertices, break_short_cycles, close_gaps,
+// Step 7 (ours): polish, refine_vertices, merge_close_vertices, break_short_cycles, close_gaps,
 // remove_spikes_at_junctions, slide_junctions_to_corners, median_edge_length, and the noise
 // estimate behind NormalEstimation::automatic.
 #include "featurelines/clean_up.h"
 #include "featurelines/close_gaps.h"
+#include "featurelines/empty_space.h"
 #include "featurelines/errors.h"
+#include "featurelines/polish.h"
 #include "featurelines/refine_vertices.h"
 #include "featurelines/segment_graph.h"
 #include "featurelines/segmentation.h"
@@ -17,6 +19,7 @@
 #include <cstdint>
 #include <cstring>
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 using namespace featurelines;
@@ -188,10 +191,10 @@ TEST_CASE("close gaps: bad input throws InvalidInput") {
   GapClosingParameters parameters;
   parameters.max_gap = 2.0;
   std::vector<Vec3> short_positions(positions.begin(), positions.end() - 1);
-  CHECK_THROWS_AS(close_gaps(g, short_positions, parameters), InvalidInput);
+  CHECK_THROWS_AS(close_gaps(g, short_positions, parameters), std::logic_error);
   std::vector<Vec3> long_positions = positions;
   long_positions.push_back(P(0, 0));
-  CHECK_THROWS_AS(close_gaps(g, long_positions, parameters), InvalidInput);
+  CHECK_THROWS_AS(close_gaps(g, long_positions, parameters), std::logic_error);
   parameters.max_gap = -1;
   CHECK_THROWS_AS(close_gaps(g, positions, parameters), InvalidInput);
   parameters.max_gap = 2.0;
@@ -255,7 +258,7 @@ TEST_CASE("merge close vertices: two parallel chains along one crease become one
   }
   SECTION("positions size mismatch throws") {
     positions.pop_back();
-    CHECK_THROWS_AS(merge_close_vertices(g, positions, 0.3), InvalidInput);
+    CHECK_THROWS_AS(merge_close_vertices(g, positions, 0.3), std::logic_error);
   }
 }
 
@@ -283,7 +286,7 @@ TEST_CASE("break short cycles: a triangle loses its longest edge") {
     CHECK(break_short_cycles(g, positions, 2).edges() == g.edges());
   }
   SECTION("positions size mismatch throws") {
-    CHECK_THROWS_AS(break_short_cycles(g, {P(0, 0)}, 12), InvalidInput);
+    CHECK_THROWS_AS(break_short_cycles(g, {P(0, 0)}, 12), std::logic_error);
   }
 }
 
@@ -334,7 +337,7 @@ TEST_CASE("spikes at junctions: a chain that reaches the corner over another cre
     CHECK(remove_spikes_at_junctions(g, positions, 40).edges() == g.edges());
   }
   SECTION("positions size mismatch throws") {
-    CHECK_THROWS_AS(remove_spikes_at_junctions(g, {P(0, 0)}, 60), InvalidInput);
+    CHECK_THROWS_AS(remove_spikes_at_junctions(g, {P(0, 0)}, 60), std::logic_error);
   }
 }
 
@@ -388,7 +391,7 @@ TEST_CASE("slide junctions: a chain attached short of the corner slides into it"
   CHECK(r.degree(1) == 2);  // and the x chain runs straight through 1
   CHECK(r.edge_count() == g.edge_count());
   SECTION("positions size mismatch throws") {
-    CHECK_THROWS_AS(slide_junctions_to_corners(g, {P(0, 0)}), InvalidInput);
+    CHECK_THROWS_AS(slide_junctions_to_corners(g, {P(0, 0)}), std::logic_error);
   }
 }
 
@@ -528,7 +531,32 @@ TEST_CASE("refine vertices: bad input throws InvalidInput") {
   positions.pop_back();
   CHECK_THROWS_AS(
       refine_vertices(graph, s.points, s.step1, s.g_all, RefinementParameters{}, positions),
-      InvalidInput);
+      std::logic_error);
+}
+
+// ---------------------------------------------------------------------------------------
+// polish: the items composed
+
+TEST_CASE("polish: a chain along a crease stays one line on the crease") {
+  const TwoPlanes s = two_planes(11, 90.0);
+  FeatureGraph graph(s.g_all.vertex_count());
+  for (int y = 0; y + 1 < s.n; ++y) graph.add_edge(s.crease_segment(y), s.crease_segment(y + 1));
+  std::vector<Vec3> positions = s.g_all.representative_point;
+  const std::vector<double> spacing = point_spacing(s.points, s.step1.one_rings);
+  const std::vector<double> by_segment = segment_spacing(spacing, s.step1.segmentation);
+  PolishContext context{s.points, s.step1, s.g_all, spacing, by_segment, 21.0, {}, {}, nullptr};
+  PolishParameters parameters;
+  parameters.two_scale_crease_test = false;
+  PolishReport report;
+  const FeatureGraph r = polish(graph, positions, context, parameters, report);
+  CHECK(r.vertex_count() == std::size_t(s.n));
+  CHECK(r.edge_count() == std::size_t(s.n - 1));
+  // On the crease (the y axis) within a quarter of the sample spacing 1.
+  for (Index v : r.vertices()) CHECK(std::hypot(positions[v][0], positions[v][2]) < 0.25);
+  SECTION("dropping the border lines without the border is a program error") {
+    parameters.drop_border_lines = true;
+    CHECK_THROWS_AS(polish(graph, positions, context, parameters, report), std::logic_error);
+  }
 }
 
 // ---------------------------------------------------------------------------------------

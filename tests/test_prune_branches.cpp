@@ -7,6 +7,7 @@
 
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 using namespace featurelines;
 using fixtures::concat;
@@ -24,7 +25,7 @@ TEST_CASE("branch depth: longest simple path away from the start") {
   CHECK(branch_depth(g, 1, 2, 100) == 3);  // 1-2-7-8 or 1-2-8-7: the cycle is walked once
   CHECK(branch_depth(g, 2, 7, 100) == 2);  // 2-7-8, never back through 2
   CHECK(branch_depth(g, 0, 1, 2) == 2);    // capped
-  CHECK_THROWS_AS(branch_depth(g, 0, 2, 5), InvalidInput);  // not an edge
+  CHECK_THROWS_AS(branch_depth(g, 0, 2, 5), std::logic_error);  // not an edge
   CHECK_THROWS_AS(branch_depth(g, 0, 1, 0), InvalidInput);
 }
 

@@ -3,7 +3,6 @@
 #include "featurelines/pipeline.h"
 
 #include "featurelines/clean_up.h"
-#include "featurelines/close_gaps.h"
 #include "featurelines/crease_test.h"
 #include "featurelines/data_borders.h"
 #include "featurelines/empty_space.h"
@@ -12,7 +11,6 @@
 #include "featurelines/grow_connect.h"
 #include "featurelines/prune_branches.h"
 #include "featurelines/pruned_mst.h"
-#include "featurelines/refine_vertices.h"
 #include "featurelines/segment_graph.h"
 #include "featurelines/peel_boundaries.h"
 #include "featurelines/polish.h"
@@ -185,11 +183,8 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   report.seconds_clean = clock.next(0.98, "polishing");
   report.g_clean = size_of(graph);
 
-  // Step 7, ours: the paper's G_clean ends at the representative points of the segments.
-  // Move them onto the crease, merge the parallel chains this makes coincide, break the
-  // thin cycles they leave, close the remaining gaps by direction, clean up, join the
-  // chains at the corners where three creases meet, and clean up again.
-  // New corner vertices get positions after the representative points.
+  // Step 7, ours (polish.h): the paper's G_clean ends at the representative points of the
+  // segments. New vertices get positions after the representative points.
   std::vector<Vec3> positions = g_all.representative_point;
   CreaseTestParameters crease_test;
   // Automatic: the scale follows the normals' own smoothing (their neighbourhood), so
@@ -199,51 +194,31 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
       : step1.normals_used == NormalEstimation::one_ring_pca ? 2.0
       : step1.normals_neighbors > parameters.segmentation.k  ? 5.0
                                                              : 4.0;
+  // Ours (issue 12): the border of the scanned region, dropped from the lines or output.
+  DataBorder border;
+  if ((pp.enabled && pp.drop_border_lines) || parameters.border_lines) {
+    border = find_data_border(step1.one_rings, step1.on_hull);
+    report.border_point_count = border.point_count;
+  }
   std::vector<float> crease_angles;  // per slot, degrees (crease_test.h)
   if (pp.enabled) {
-    RefinementParameters refinement;
-    refinement.min_crease_angle_degrees = parameters.min_crease_angle_degrees;
-    refinement.two_scale_crease_test = pp.two_scale_crease_test;
-    refinement.crease_test = crease_test;
-    refine_vertices(graph, points, step1, g_all, refinement, positions, &crease_angles);
-    graph = merge_close_vertices(std::move(graph), positions,
-                                 pp.merge_radius_factor * median_edge_length(graph, positions));
-    graph = break_short_cycles(std::move(graph), positions, pp.max_short_cycle_edges);
-    GapClosingParameters closing;
-    closing.max_gap = pp.gap_closing_factor * median_edge_length(graph, positions);
-    graph = close_gaps(std::move(graph), positions, closing);
-    cut_edges_across_empty_space(graph, positions, points, spacing_of_point, spacing_of_segment,
-                                 long_edges);
-    graph = clean_up(std::move(graph), cleaning);
-    graph = slide_junctions_to_corners(std::move(graph), positions);
-    graph = remove_spikes_at_junctions(std::move(graph), positions, pp.max_spike_angle_degrees);
-    graph = clean_up(std::move(graph), cleaning);
+    const PolishContext context{points,
+                                step1,
+                                g_all,
+                                spacing_of_point,
+                                spacing_of_segment,
+                                parameters.min_crease_angle_degrees,
+                                crease_test,
+                                cleaning,
+                                &border};
+    PolishReport polished;
+    graph = polish(std::move(graph), positions, context, pp, polished);
+    crease_angles = std::move(polished.crease_angles);
+    report.border_vertex_count = polished.border_vertex_count;
   } else {
     crease_angles = measure_crease_angles(graph, points, step1, g_all.is_large, crease_test);
   }
-  if (pp.enabled && pp.max_edge_spacings > 0) {
-    // Ours (issue 12): no edge across empty space; a long edge over the surface is split,
-    // so that no output edge is longer than max_edge_spacings.
-    LongEdgeParameters last = long_edges;
-    last.split_sampled = true;
-    // As measured before the probes (max_edge_spacings 8 then): on the noisy clean suite
-    // the edges beyond twice the limit are false lines across faces.
-    last.remove_beyond = 2 * pp.max_edge_spacings;
-    if (cut_edges_across_empty_space(graph, positions, points, spacing_of_point,
-                                     spacing_of_segment, last) > 0)
-      graph = clean_up(std::move(graph), cleaning);
-  }
-  // Ours (issue 12): the border of the scanned region is no crease.
-  if ((pp.enabled && pp.drop_border_lines) || parameters.border_lines) {
-    const DataBorder border = find_data_border(step1.one_rings, step1.on_hull);
-    report.border_point_count = border.point_count;
-    if (pp.enabled && pp.drop_border_lines) {
-      report.border_vertex_count =
-          remove_border_vertices(graph, border, step1.one_rings, step1.segmentation);
-      graph = clean_up(std::move(graph), cleaning);
-    }
-    if (parameters.border_lines) result.border_lines = border_line_mesh(points, border);
-  }
+  if (parameters.border_lines) result.border_lines = border_line_mesh(points, border);
   fill_unmeasured_crease_angles(graph, crease_angles);
   report.seconds_polish = clock.next(1.0, "done");
   report.g_polished = size_of(graph);

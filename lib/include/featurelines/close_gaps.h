@@ -28,7 +28,7 @@ struct GapClosingParameters {
 /// Closes gaps between line ends (vertices of degree 1). New corner vertices are appended
 /// to the graph (FeatureGraph::add_slot) and their positions to `positions`. Candidates
 /// are applied greedily by increasing length, so the result is deterministic.
-/// \throw InvalidInput if positions.size() != graph.slot_count().
+/// \throw std::logic_error if positions.size() != graph.slot_count().
 FeatureGraph close_gaps(FeatureGraph graph, std::vector<Vec3>& positions,
                         const GapClosingParameters& parameters);
 

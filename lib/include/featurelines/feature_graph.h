@@ -10,6 +10,7 @@ namespace featurelines {
 
 /// An undirected simple graph on vertex slots 0..slot_count-1 (segment ids), of which a
 /// subset is present. Adjacency lists are kept sorted, so every traversal is deterministic.
+/// Misuse (a vertex slot out of range, a loop edge) is a program error: std::logic_error.
 class FeatureGraph {
  public:
   FeatureGraph() = default;

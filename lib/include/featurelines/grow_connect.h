@@ -22,7 +22,8 @@ namespace featurelines {
 /// corner (eps = 90) is kept. Second rule: if both neighbours of p are endpoints and eps <
 /// 90 degrees, the longer of the two edges is removed (on equal lengths the one to the
 /// larger index). Vertices are treated in increasing index order on the current graph.
-/// \throw InvalidInput if positions.size() != graph.slot_count() or long_branch < 1.
+/// \throw InvalidInput if long_branch < 1; std::logic_error if positions.size() !=
+/// graph.slot_count().
 FeatureGraph remove_wrong_endings(FeatureGraph graph, const std::vector<Vec3>& positions,
                                   int long_branch);
 
@@ -31,7 +32,8 @@ FeatureGraph remove_wrong_endings(FeatureGraph graph, const std::vector<Vec3>& p
 /// candidates by the angle criterion; then removes the vertices that are still isolated.
 /// `large_neighbors` is G_large_neighbors (find_large_neighbors), `graph` has one slot per
 /// segment of g_all.
-/// \throw InvalidInput if the sizes disagree or g_all is inconsistent.
+/// \throw InvalidInput if g_all is inconsistent; std::logic_error if the graph has not one
+/// slot per segment.
 FeatureGraph grow_and_connect(FeatureGraph graph, const SegmentGraph& g_all,
                               const IndexLists& large_neighbors);
 

@@ -1,11 +1,21 @@
-// Step 7 (ours, not in the paper): the options of the polishing of the paper's G_clean.
-//
-// The step's units are refine_vertices.h, clean_up.h (merge_close_vertices,
-// break_short_cycles, slide_junctions_to_corners, remove_spikes_at_junctions) and
-// close_gaps.h; pipeline.cpp composes them in the order README's "Step 7" describes.
+// Step 7 (ours, not in the paper): the polishing of the paper's G_clean, one call (polish)
+// that composes its items in the order README's "Step 7" describes. Item 1 is
+// refine_vertices.h, item 4 close_gaps.h, the long-edge checks empty_space.h and the border
+// lines data_borders.h; the graph items 2, 3, 5 and 6 are declared here.
 #pragma once
 
+#include "featurelines/clean_up.h"
+#include "featurelines/crease_test.h"
+#include "featurelines/feature_graph.h"
+#include "featurelines/segment_graph.h"
+#include "featurelines/segmentation.h"
+#include "featurelines/types.h"
+
+#include <vector>
+
 namespace featurelines {
+
+struct DataBorder;
 
 /// Parameters of step 7. Lengths are factors of the median edge length of the line graph
 /// at that point, so that nothing depends on the scale of the cloud.
@@ -58,5 +68,71 @@ struct PolishParameters {
   /// lines of the real scans in place (Kinect 38% -> 34% of the line length near the border).
   bool drop_border_lines = false;
 };
+
+/// Ours: merges vertices closer than `radius` (greedily, in index order, each cluster
+/// around its first vertex, so clusters never chain along a line), at the mean of their
+/// positions; edges follow their ends and collapse where both ends merge. Two chains of
+/// segments that run along one crease become one. Merged slots are removed from the graph.
+FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positions,
+                                  double radius);
+
+/// Ours: breaks the spurious cycles left where two parallel chains of segments were joined
+/// along one crease. Longest edges first: an edge is removed when it closes a cycle of at
+/// most `max_cycle_edges` edges that has at most 4 edges or is thin (isoperimetric quotient
+/// below 0.1). Round cycles, such as the rim of a small hole, stay.
+FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& positions,
+                                int max_cycle_edges);
+
+/// Ours: removes the spikes near junctions. Where three creases meet, the chain of one may
+/// reach the corner through vertices that lie on another crease: the line runs out along
+/// that crease and folds back, and the corner's loop is broken for the crease it skipped.
+/// A vertex of degree 2 whose two edges meet at less than `max_angle_degrees`, within two
+/// edges of a junction (degree >= 3), is removed and its neighbours joined; passes in index
+/// order repeat while one removes a vertex (the neighbour may become a spike). A true sharp
+/// corner where only two creases meet is not near a junction and stays.
+FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
+                                        double max_angle_degrees);
+
+/// Ours: slides the junctions into the corners. At a junction of degree 3, two neighbours
+/// continue each other (the most opposite directions) and the third is a chain attached
+/// there; when that chain's vertex is nearer to one of the two than to the junction, the
+/// chain was attached short of the corner: its edge moves to that neighbour, and again from
+/// there while it gets shorter. Every move shortens an edge, so it ends.
+FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Vec3>& positions);
+
+/// What step 7 reads besides the graph and its options: the cloud, step 1's results, G_all,
+/// the sample spacings (empty_space.h), and the options of the earlier steps it reuses.
+struct PolishContext {
+  const std::vector<Vec3>& points;
+  const FirstOrderSegmentation& step1;
+  const SegmentGraph& g_all;
+  const std::vector<double>& point_spacing;    ///< per point (point_spacing())
+  const std::vector<double>& segment_spacing;  ///< per segment (segment_spacing())
+  /// The crease angle the user asks for (Parameters::min_crease_angle_degrees).
+  double min_crease_angle_degrees = 0;
+  /// The crease test with its scale resolved (PolishParameters::crease_test_scale).
+  CreaseTestParameters crease_test;
+  /// Step 6, which step 7 runs again after the items that leave short branches.
+  CleanUpParameters clean_up;
+  /// The data border, needed with PolishParameters::drop_border_lines only.
+  const DataBorder* border = nullptr;
+};
+
+/// What step 7 measured besides the graph.
+struct PolishReport {
+  /// The two-scale crease angle per vertex slot, degrees (crease_test.h; NaN where none
+  /// was measured).
+  std::vector<float> crease_angles;
+  /// Line vertices dropped as on the data border (PolishParameters::drop_border_lines).
+  std::size_t border_vertex_count = 0;
+};
+
+/// Step 7 on G_clean, `positions` per vertex slot (the representative points of the
+/// segments on input; new vertices' positions are appended): items 1 to 6, the long-edge
+/// check at the end and, when asked, the removal of the border vertices, each followed by
+/// step 6 where it can leave short branches. Requires `parameters.enabled`.
+FeatureGraph polish(FeatureGraph graph, std::vector<Vec3>& positions,
+                    const PolishContext& context, const PolishParameters& parameters,
+                    PolishReport& report);
 
 }  // namespace featurelines

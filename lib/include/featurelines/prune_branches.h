@@ -10,7 +10,7 @@ namespace featurelines {
 /// back through `from` (capped at `cap` to bound the work). Exact on a tree and whenever
 /// the simple paths up to `cap` edges are few (always for small caps); on a branch with
 /// so many cycles that they are not, a simple path found in linear time (a lower bound).
-/// \throw InvalidInput if (from, first) is not an edge or cap < 1.
+/// \throw InvalidInput if cap < 1; std::logic_error if (from, first) is not an edge.
 int branch_depth(const FeatureGraph& graph, Index from, Index first, int cap);
 
 /// Algorithm 2: at every vertex with more than two incident edges, removes the short

@@ -1,10 +1,10 @@
 // The mutable graph of steps 3 to 6 and its connected components.
 #include "featurelines/feature_graph.h"
 
-#include "featurelines/errors.h"
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace featurelines {
@@ -13,8 +13,8 @@ namespace {
 
 void check_slot(const std::vector<char>& present, Index v) {
   if (v >= present.size())
-    throw InvalidInput("feature graph: vertex " + std::to_string(v) + " is out of range (" +
-                       std::to_string(present.size()) + " slots)");
+    throw std::logic_error("feature graph: vertex " + std::to_string(v) + " is out of range (" +
+                           std::to_string(present.size()) + " slots)");
 }
 
 /// Removes `value` from a sorted list; returns whether it was there.
@@ -30,7 +30,7 @@ bool erase_sorted(std::vector<Index>& list, Index value) {
 FeatureGraph::FeatureGraph(std::size_t slot_count)
     : adjacency_(slot_count), present_(slot_count, 0) {
   if (slot_count > std::numeric_limits<Index>::max())
-    throw InvalidInput("feature graph: too many vertex slots");
+    throw std::logic_error("feature graph: too many vertex slots");
 }
 
 void FeatureGraph::add_vertex(Index v) {
@@ -42,7 +42,7 @@ void FeatureGraph::add_vertex(Index v) {
 
 Index FeatureGraph::add_slot() {
   if (present_.size() >= std::numeric_limits<Index>::max())
-    throw InvalidInput("feature graph: too many vertex slots");
+    throw std::logic_error("feature graph: too many vertex slots");
   const Index v = static_cast<Index>(present_.size());
   adjacency_.emplace_back();
   present_.push_back(1);
@@ -65,8 +65,8 @@ void FeatureGraph::add_edge(Index a, Index b) {
   check_slot(present_, a);
   check_slot(present_, b);
   if (a == b)
-    throw InvalidInput("feature graph: a loop edge at vertex " + std::to_string(a) +
-                       " (the graph is simple)");
+    throw std::logic_error("feature graph: a loop edge at vertex " + std::to_string(a) +
+                           " (the graph is simple)");
   add_vertex(a);
   add_vertex(b);
   auto& la = adjacency_[a];

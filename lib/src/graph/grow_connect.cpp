@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace featurelines {
@@ -40,8 +41,9 @@ FeatureGraph remove_wrong_endings(FeatureGraph graph, const std::vector<Vec3>& p
                                   int long_branch) {
   if (long_branch < 1) throw InvalidInput("remove_wrong_endings: LONG_BRANCH must be >= 1");
   if (positions.size() != graph.slot_count())
-    throw InvalidInput("remove_wrong_endings: " + std::to_string(positions.size()) +
-                       " positions for " + std::to_string(graph.slot_count()) + " vertex slots");
+    throw std::logic_error("remove_wrong_endings: " + std::to_string(positions.size()) +
+                           " positions for " + std::to_string(graph.slot_count()) +
+                           " vertex slots");
   const std::size_t slots = graph.slot_count();
   detail::BranchDepthSearch search(slots);
   std::vector<Index> tail;
@@ -274,8 +276,8 @@ FeatureGraph grow_and_connect(FeatureGraph graph, const SegmentGraph& g_all,
   detail::check_segment_graph(g_all);
   const std::size_t n = g_all.vertex_count();
   if (graph.slot_count() != n)
-    throw InvalidInput("grow_and_connect: the graph has " + std::to_string(graph.slot_count()) +
-                       " vertex slots but G_all has " + std::to_string(n) + " segments");
+    throw std::logic_error("grow_and_connect: the graph has " + std::to_string(graph.slot_count()) +
+                           " vertex slots but G_all has " + std::to_string(n) + " segments");
   detail::check_index_lists(large_neighbors, n, n, "grow_and_connect: G_large_neighbors");
   if (!std::isfinite(max_new_edge_factor) || max_new_edge_factor < 0.0)
     throw InvalidInput("grow_and_connect: max_new_edge_factor must be finite and >= 0");

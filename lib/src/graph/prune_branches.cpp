@@ -5,6 +5,7 @@
 #include "featurelines/errors.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace featurelines {
@@ -92,8 +93,8 @@ int branch_depth(const FeatureGraph& graph, Index from, Index first, int cap) {
   if (cap < 1) throw InvalidInput("branch_depth: the cap must be >= 1");
   if (from >= graph.slot_count() || first >= graph.slot_count() ||
       !graph.has_edge(from, first))
-    throw InvalidInput("branch_depth: (" + std::to_string(from) + ", " +
-                       std::to_string(first) + ") is not an edge of the graph");
+    throw std::logic_error("branch_depth: (" + std::to_string(from) + ", " +
+                           std::to_string(first) + ") is not an edge of the graph");
   detail::BranchDepthSearch search(graph.slot_count());
   return search.depth(graph, from, first, cap);
 }

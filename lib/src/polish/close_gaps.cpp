@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 
 namespace featurelines {
@@ -78,7 +79,7 @@ double median_edge_length(const FeatureGraph& graph, const std::vector<Vec3>& po
 FeatureGraph close_gaps(FeatureGraph graph, std::vector<Vec3>& positions,
                         const GapClosingParameters& parameters) {
   if (positions.size() != graph.slot_count())
-    throw InvalidInput("close_gaps: one position per graph vertex slot is needed");
+    throw std::logic_error("close_gaps: one position per graph vertex slot is needed");
   if (!(parameters.max_gap >= 0) || !std::isfinite(parameters.max_gap))
     throw InvalidInput("close_gaps: max_gap must be finite and >= 0");
   if (parameters.direction_edges < 1)

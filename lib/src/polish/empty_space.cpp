@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 namespace featurelines {
 
@@ -105,7 +106,7 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
     const auto cell_of = [&](double x, int d) {
       return std::min(dims[d] - 1, std::max(0, int((x - lo[d]) / cell)));
     };
-    std::vector<char> marked(std::size_t(dims[0]) * dims[1] * dims[2], 0);
+    std::vector<char> marked(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2], 0);
     for (const Box& box : boxes) {
       int from[3], to[3];
       for (int d = 0; d < 3; ++d) {
@@ -172,7 +173,8 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
                                          const LongEdgeParameters& parameters) {
   if (!(parameters.factor > 0)) return 0;
   if (positions.size() < graph.slot_count())
-    throw InvalidInput("cut_edges_across_empty_space: one position per vertex slot is needed");
+    throw std::logic_error(
+        "cut_edges_across_empty_space: one position per vertex slot is needed");
   std::vector<Edge> candidates, cut, split;
   std::vector<double> candidate_local, candidate_reach, split_local;
   std::vector<SampledSpace::Box> boxes;

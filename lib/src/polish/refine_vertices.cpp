@@ -4,6 +4,7 @@
 #include "featurelines/errors.h"
 
 #include <Eigen/Dense>
+#include <stdexcept>
 
 #include <algorithm>
 #include <cmath>
@@ -43,7 +44,7 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
                      const RefinementParameters& parameters, std::vector<Vec3>& positions,
                      std::vector<float>* crease_angles) {
   if (positions.size() != graph.slot_count())
-    throw InvalidInput("refine_vertices: one position per graph vertex slot is needed");
+    throw std::logic_error("refine_vertices: one position per graph vertex slot is needed");
   if (parameters.rings < 1) throw InvalidInput("refine_vertices: rings must be >= 1");
   if (step1.segmentation.segment_of_point.size() != points.size() ||
       step1.one_rings.size() != points.size() || step1.normals.size() != points.size() ||

@@ -1,0 +1,254 @@
+// Step 7 (ours, not in the paper): the polishing of G_clean, and its graph items.
+#include "featurelines/polish.h"
+
+#include "featurelines/close_gaps.h"
+#include "featurelines/data_borders.h"
+#include "featurelines/empty_space.h"
+#include "featurelines/refine_vertices.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace featurelines {
+
+FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& positions,
+                                int max_cycle_edges) {
+  if (positions.size() != graph.slot_count())
+    throw std::logic_error("break_short_cycles: one position per graph vertex slot is needed");
+  if (max_cycle_edges < 3) return graph;
+  std::vector<Edge> edges = graph.edges();
+  std::vector<double> length(edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    length[i] = (positions[edges[i].first] - positions[edges[i].second]).norm();
+  std::vector<std::size_t> order(edges.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
+
+  // The shortest detour a -> b of at most `hops` edges avoiding the edge (a, b), as the
+  // cycle it closes (empty if none).
+  constexpr Index kNone = ~Index(0);
+  std::vector<Index> seen(graph.slot_count(), kNone), parent(graph.slot_count(), kNone);
+  std::vector<Index> frontier, next, cycle;
+  auto detour_cycle = [&](Index a, Index b, int hops, Index stamp) {
+    cycle.clear();
+    frontier.assign(1, a);
+    seen[a] = stamp;
+    for (int h = 0; h < hops; ++h) {
+      next.clear();
+      for (Index v : frontier)
+        for (Index u : graph.neighbors(v)) {
+          if (v == a && u == b) continue;
+          if (u == b) {
+            for (Index w = v; w != a; w = parent[w]) cycle.push_back(w);
+            cycle.push_back(a);
+            cycle.push_back(b);
+            return;
+          }
+          if (seen[u] != stamp) {
+            seen[u] = stamp;
+            parent[u] = v;
+            next.push_back(u);
+          }
+        }
+      frontier.swap(next);
+    }
+  };
+  // Isoperimetric quotient 4 pi area / perimeter^2: 1 for a circle, near 0 for a cycle
+  // whose two sides run along the same crease.
+  auto roundness = [&](const std::vector<Index>& c) {
+    Vec3 area(0, 0, 0);
+    double perimeter = 0;
+    const Vec3& origin = positions[c[0]];
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const Vec3& p = positions[c[i]];
+      const Vec3& q = positions[c[(i + 1) % c.size()]];
+      area += ((p - origin) % (q - origin)) * 0.5f;
+      perimeter += (q - p).norm();
+    }
+    return perimeter > 0 ? 4 * M_PI * area.norm() / (perimeter * perimeter) : 0.0;
+  };
+  Index stamp = 0;
+  for (std::size_t i : order) {
+    const auto [a, b] = edges[i];
+    detour_cycle(a, b, max_cycle_edges - 1, stamp++);
+    if (cycle.empty()) continue;
+    if (cycle.size() <= 4 || roundness(cycle) < 0.1) graph.remove_edge(a, b);
+  }
+  return graph;
+}
+
+FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positions,
+                                  double radius) {
+  if (positions.size() != graph.slot_count())
+    throw std::logic_error("merge_close_vertices: one position per graph vertex slot is needed");
+  if (!(radius > 0)) return graph;
+  const std::vector<Index> vertices = graph.vertices();
+  // Vertices sorted by x: a cluster's candidates are in the slab |x - x_v| <= radius.
+  std::vector<Index> by_x = vertices;
+  std::sort(by_x.begin(), by_x.end(), [&](Index a, Index b) {
+    return std::make_pair(positions[a][0], a) < std::make_pair(positions[b][0], b);
+  });
+  constexpr Index kNone = ~Index(0);
+  std::vector<Index> cluster(graph.slot_count(), kNone);
+  // The means are written after the search, which must see the positions it sorted by.
+  std::vector<std::pair<Index, Vec3>> means;
+  const double r2 = radius * radius;
+  for (Index v : vertices) {
+    if (cluster[v] != kNone) continue;
+    cluster[v] = v;
+    const Vec3 centre = positions[v];
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), centre[0] - radius,
+                               [&](Index u, double x) { return positions[u][0] < x; });
+    Vec3 sum = centre;
+    int count = 1;
+    for (; it != by_x.end() && positions[*it][0] <= centre[0] + radius; ++it)
+      if (cluster[*it] == kNone && (positions[*it] - centre).sqrnorm() <= r2) {
+        cluster[*it] = v;
+        sum += positions[*it];
+        ++count;
+      }
+    means.emplace_back(v, sum / float(count));
+  }
+  for (const auto& [v, mean] : means) positions[v] = mean;
+  FeatureGraph merged(graph.slot_count());
+  for (Index v : vertices) merged.add_vertex(cluster[v]);
+  for (const Edge& e : graph.edges()) {
+    const Index a = cluster[e.first], b = cluster[e.second];
+    if (a != b) merged.add_edge(a, b);
+  }
+  return merged;
+}
+
+FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
+                                        double max_angle_degrees) {
+  if (positions.size() != graph.slot_count())
+    throw std::logic_error(
+        "remove_spikes_at_junctions: one position per graph vertex slot is needed");
+  if (!(max_angle_degrees > 0)) return graph;
+  const double min_cos = std::cos(max_angle_degrees * M_PI / 180.0);
+  // Within two edges of a junction: the spike's neighbour may itself be a spike's leftover.
+  auto near_junction = [&](Index v) {
+    for (Index u : graph.neighbors(v)) {
+      if (graph.degree(u) >= 3) return true;
+      for (Index w : graph.neighbors(u))
+        if (w != v && graph.degree(w) >= 3) return true;
+    }
+    return false;
+  };
+  // Passes in index order until none removes a vertex: removing one can make its
+  // neighbour a spike.
+  for (bool removed = true; removed;) {
+    removed = false;
+    for (Index v : graph.vertices()) {
+      if (graph.degree(v) != 2 || !near_junction(v)) continue;
+      const Index u = graph.neighbors(v)[0], w = graph.neighbors(v)[1];
+      const Vec3 a = positions[u] - positions[v], b = positions[w] - positions[v];
+      const double la = a.norm(), lb = b.norm();
+      if (!(la > 0 && lb > 0)) continue;
+      if ((a | b) / (la * lb) <= min_cos) continue;  // a wide angle: the line goes on
+      graph.remove_vertex(v);
+      if (!graph.has_edge(u, w)) graph.add_edge(u, w);
+      removed = true;
+    }
+  }
+  return graph;
+}
+
+FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Vec3>& positions) {
+  if (positions.size() != graph.slot_count())
+    throw std::logic_error(
+        "slide_junctions_to_corners: one position per graph vertex slot is needed");
+  auto distance = [&](Index a, Index b) { return (positions[a] - positions[b]).norm(); };
+  auto direction_cos = [&](Index j, Index a, Index b) {
+    const Vec3 u = positions[a] - positions[j], w = positions[b] - positions[j];
+    const double lu = u.norm(), lw = w.norm();
+    return lu > 0 && lw > 0 ? double(u | w) / (lu * lw) : 1.0;
+  };
+  // Junctions to look at, in index order; a junction a chain slid to is looked at next.
+  std::vector<Index> pending;
+  for (Index v : graph.vertices())
+    if (graph.degree(v) == 3) pending.push_back(v);
+  std::reverse(pending.begin(), pending.end());  // popped from the back: index order
+  while (!pending.empty()) {
+    const Index j = pending.back();
+    pending.pop_back();
+    if (graph.degree(j) != 3) continue;
+    const std::vector<Index> nb = graph.neighbors(j);
+    // The through pair: the two neighbours whose directions are most opposite.
+    int attached = 0;
+    double most_opposite = 2;
+    for (int i = 0; i < 3; ++i) {
+      const double c = direction_cos(j, nb[(i + 1) % 3], nb[(i + 2) % 3]);
+      if (c < most_opposite) {
+        most_opposite = c;
+        attached = i;
+      }
+    }
+    const Index a = nb[attached];
+    const Index b1 = nb[(attached + 1) % 3], b2 = nb[(attached + 2) % 3];
+    const Index b = distance(a, b1) <= distance(a, b2) ? b1 : b2;
+    if (!(distance(a, b) < distance(a, j)) || graph.has_edge(a, b)) continue;
+    graph.remove_edge(a, j);
+    graph.add_edge(a, b);
+    pending.push_back(b);
+  }
+  return graph;
+}
+
+FeatureGraph polish(FeatureGraph graph, std::vector<Vec3>& positions,
+                    const PolishContext& context, const PolishParameters& parameters,
+                    PolishReport& report) {
+  const CleanUpParameters& cleaning = context.clean_up;
+  LongEdgeParameters long_edges;
+  long_edges.factor = parameters.max_edge_spacings;
+  auto cut_long_edges = [&](const LongEdgeParameters& options) {
+    return cut_edges_across_empty_space(graph, positions, context.points, context.point_spacing,
+                                        context.segment_spacing, options);
+  };
+  // Move the vertices onto the crease, merge the parallel chains this makes coincide, break
+  // the thin cycles they leave, close the remaining gaps by direction, clean up, join the
+  // chains at the corners where three creases meet, and clean up again.
+  RefinementParameters refinement;
+  refinement.min_crease_angle_degrees = context.min_crease_angle_degrees;
+  refinement.two_scale_crease_test = parameters.two_scale_crease_test;
+  refinement.crease_test = context.crease_test;
+  refine_vertices(graph, context.points, context.step1, context.g_all, refinement, positions,
+                  &report.crease_angles);
+  graph = merge_close_vertices(
+      std::move(graph), positions,
+      parameters.merge_radius_factor * median_edge_length(graph, positions));
+  graph = break_short_cycles(std::move(graph), positions, parameters.max_short_cycle_edges);
+  GapClosingParameters closing;
+  closing.max_gap = parameters.gap_closing_factor * median_edge_length(graph, positions);
+  graph = close_gaps(std::move(graph), positions, closing);
+  cut_long_edges(long_edges);
+  graph = clean_up(std::move(graph), cleaning);
+  graph = slide_junctions_to_corners(std::move(graph), positions);
+  graph = remove_spikes_at_junctions(std::move(graph), positions,
+                                     parameters.max_spike_angle_degrees);
+  graph = clean_up(std::move(graph), cleaning);
+  if (parameters.max_edge_spacings > 0) {
+    // Ours (issue 12): no edge across empty space; a long edge over the surface is split,
+    // so that no output edge is longer than max_edge_spacings.
+    LongEdgeParameters last = long_edges;
+    last.split_sampled = true;
+    // As measured before the probes (max_edge_spacings 8 then): on the noisy clean suite
+    // the edges beyond twice the limit are false lines across faces.
+    last.remove_beyond = 2 * parameters.max_edge_spacings;
+    if (cut_long_edges(last) > 0) graph = clean_up(std::move(graph), cleaning);
+  }
+  // Ours (issue 12): the border of the scanned region is no crease.
+  if (parameters.drop_border_lines) {
+    if (context.border == nullptr)
+      throw std::logic_error("polish: drop_border_lines needs the data border");
+    report.border_vertex_count = remove_border_vertices(
+        graph, *context.border, context.step1.one_rings, context.step1.segmentation);
+    graph = clean_up(std::move(graph), cleaning);
+  }
+  return graph;
+}
+
+}  // namespace featurelines
