@@ -105,7 +105,7 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
     const auto cell_of = [&](double x, int d) {
       return std::min(dims[d] - 1, std::max(0, int((x - lo[d]) / cell)));
     };
-    std::vector<char> marked(std::size_t(dims[0]) * dims[1] * dims[2], 0);
+    std::vector<char> marked(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2], 0);
     for (const Box& box : boxes) {
       int from[3], to[3];
       for (int d = 0; d < 3; ++d) {
