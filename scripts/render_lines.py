@@ -124,7 +124,9 @@ def read_lines(path):
             if w[0] == "v":
                 verts.append([float(t) for t in w[1:4]])
             elif w[0] == "l":
-                idx = [int(t.split("/")[0]) - 1 for t in w[1:]]
+                # OBJ indices are 1-based; negative ones count back from the last vertex.
+                idx = [i - 1 if i > 0 else len(verts) + i
+                       for i in (int(t.split("/")[0]) for t in w[1:])]
                 segs.extend(zip(idx[:-1], idx[1:]))
     return np.array(verts, dtype=float).reshape(-1, 3), np.array(segs, dtype=int).reshape(-1, 2)
 

@@ -4,6 +4,7 @@
 #include "featurelines/errors.h"
 
 #include "local_pca.h"
+#include "spatial_order.h"
 
 #include <Eigen/Dense>
 
@@ -16,6 +17,7 @@ namespace featurelines {
 namespace {
 
 constexpr Index kNone = ~Index(0);
+constexpr Index kFar = kNone - 1;  // seen, beyond the outer radius
 constexpr double kDegrees = 180.0 / M_PI;
 
 // A least-squares plane: sums relative to an origin near the points (no cancellation).
@@ -62,6 +64,14 @@ double turn_angle(const PlaneSums& a, const PlaneSums& b) {
 
 }  // namespace
 
+struct CreaseTest::Gathered {
+  Index point;
+  double d2;
+  Eigen::Vector3d normal;
+};
+
+CreaseTest::~CreaseTest() = default;
+
 CreaseTest::CreaseTest(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
                        const IndexLists& one_rings, const CreaseTestParameters& parameters)
     : points_(points), normals_(normals), one_rings_(one_rings), parameters_(parameters),
@@ -77,74 +87,80 @@ CreaseTest::CreaseTest(const std::vector<Vec3>& points, const std::vector<Vec3>&
 CreaseMeasurement CreaseTest::measure(IndexRange seeds) {
   CreaseMeasurement result;
   if (seeds.empty()) return result;
-  // Gathered points, breadth first: index, ring, oriented normal.
-  struct Gathered {
-    Index point;
-    int ring;
-    Eigen::Vector3d normal;
+  // The scales are distances from the seeds' centroid: r = rings x the local spacing (the
+  // mean 1-ring edge at the seeds), so a bend's turn grows in proportion, r to 2r.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double spacing = 0;
+  std::size_t edges = 0;
+  for (Index s : seeds) {
+    const Vec3& p = points_[s];
+    centre += Eigen::Vector3d(p[0], p[1], p[2]);
+    for (Index q : one_rings_[s]) spacing += double((points_[q] - p).norm());
+    edges += one_rings_[s].size();
+  }
+  centre /= double(seeds.size());
+  spacing /= double(std::max<std::size_t>(1, edges));
+  const double inner_radius = parameters_.scale_spacings * spacing, outer_radius = 2 * inner_radius;
+  const double inner2 = inner_radius * inner_radius, outer2 = outer_radius * outer_radius;
+  const auto distance2 = [&](Index p) {
+    return (Eigen::Vector3d(points_[p][0], points_[p][1], points_[p][2]) - centre).squaredNorm();
   };
-  std::vector<Gathered> gathered;
-  gathered.reserve(256);
+  std::vector<Gathered>& gathered = gathered_;
+  gathered.clear();
+  far_.clear();
   const auto normal_of = [&](Index p) {
     return Eigen::Vector3d(normals_[p][0], normals_[p][1], normals_[p][2]);
   };
   // Orients the normal of gathered[i] against its already oriented 1-ring neighbours.
   const auto orient = [&](std::size_t i) {
     Eigen::Vector3d around = Eigen::Vector3d::Zero();
-    for (Index q : one_rings_[gathered[i].point])
-      if (slot_[q] != kNone && slot_[q] < i) around += gathered[slot_[q]].normal;
+    for (Index q : one_rings_[gathered[i].point]) {
+      const Index slot = slot_[q];
+      if (slot < i) around += gathered[slot].normal;
+    }
     if (i > 0 && around.isZero()) around = gathered[0].normal;
     if (gathered[i].normal.dot(around) < 0) gathered[i].normal = -gathered[i].normal;
   };
-  const auto add = [&](Index p, int ring) {
+  const auto add = [&](Index p, double d2) {
     slot_[p] = Index(gathered.size());
-    gathered.push_back({p, ring, normal_of(p)});
+    gathered.push_back({p, d2, normal_of(p)});
     orient(gathered.size() - 1);
   };
   for (Index s : seeds)
-    if (slot_[s] == kNone) add(s, 0);
-  // The scales are distances from the seeds' centroid: r = rings x the local spacing (the
-  // mean 1-ring edge at the seeds), so a bend's turn grows in proportion, r to 2r.
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double spacing = 0;
-  std::size_t edges = 0;
-  for (const Gathered& g : gathered) {
-    const Vec3& p = points_[g.point];
-    centre += Eigen::Vector3d(p[0], p[1], p[2]);
-    for (Index q : one_rings_[g.point]) spacing += double((points_[q] - p).norm());
-    edges += one_rings_[g.point].size();
-  }
-  centre /= double(gathered.size());
-  spacing /= double(std::max<std::size_t>(1, edges));
-  const double inner_radius = parameters_.scale_spacings * spacing, outer_radius = 2 * inner_radius;
-  const auto distance2 = [&](Index p) {
-    return (Eigen::Vector3d(points_[p][0], points_[p][1], points_[p][2]) - centre).squaredNorm();
-  };
-  // Breadth first, not beyond the outer radius (1-ring steps are about one spacing; the
-  // margin covers the geodesic detour).
+    if (slot_[s] == kNone) add(s, distance2(s));
+  // Breadth first within the outer radius: a point beyond it is marked (kFar) and neither
+  // gathered nor expanded, so the walk costs what the two scales hold. Points reached
+  // only through a detour longer than about 2r + 3 rings are left out.
   const int max_rings = int(std::ceil(2 * parameters_.scale_spacings)) + 3;
   std::size_t ring_begin = 0;
   for (int ring = 1; ring <= max_rings; ++ring) {
     const std::size_t ring_end = gathered.size();
     for (std::size_t i = ring_begin; i < ring_end; ++i) {
-      if (distance2(gathered[i].point) > outer_radius * outer_radius) continue;
-      for (Index q : one_rings_[gathered[i].point])
-        if (slot_[q] == kNone) add(q, ring);
+      if (gathered[i].d2 > outer2) continue;  // a seed beyond the outer radius
+      for (Index q : one_rings_[gathered[i].point]) {
+        if (slot_[q] != kNone) continue;
+        const double d2 = distance2(q);
+        if (d2 > outer2) {
+          slot_[q] = kFar;
+          far_.push_back(q);
+        } else {
+          add(q, d2);
+        }
+      }
     }
     ring_begin = ring_end;
   }
-  // Only the points within the outer radius count.
+  for (Index q : far_) slot_[q] = kNone;
+  // Only the points within the outer radius count; ring: 0 inner, 1 outer.
   std::size_t kept = 0;
   for (std::size_t i = 0; i < gathered.size(); ++i) {
     slot_[gathered[i].point] = kNone;
-    const double d2 = distance2(gathered[i].point);
-    if (d2 > outer_radius * outer_radius) continue;
-    gathered[kept] = gathered[i];
-    gathered[kept].ring = d2 <= inner_radius * inner_radius ? 0 : 1;  // inner or outer
-    ++kept;
+    if (gathered[i].d2 > outer2) continue;
+    gathered[kept++] = gathered[i];
   }
   gathered.resize(kept);
   if (gathered.empty()) return result;
+  const auto ring_of_gathered = [&](const Gathered& g) { return g.d2 <= inner2 ? 0 : 1; };
 
   // The sides: split by the direction in which the oriented normals spread most.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -172,7 +188,7 @@ CreaseMeasurement CreaseTest::measure(IndexRange seeds) {
     const Vec3& p = points_[g.point];
     const Eigen::Vector3d x(double(p[0]) - origin[0], double(p[1]) - origin[1],
                             double(p[2]) - origin[2]);
-    (g.ring == 0 ? inner[side] : ring_out[side]).add(x, g.normal);
+    (ring_of_gathered(g) == 0 ? inner[side] : ring_out[side]).add(x, g.normal);
   }
   if (inner[0].count < parameters_.min_side_points || inner[1].count < parameters_.min_side_points)
     return result;
@@ -212,6 +228,22 @@ std::vector<float> measure_crease_angles(const FeatureGraph& graph, const std::v
     std::vector<Index> fill(first.begin(), first.end() - 1);
     for (Index p = 0; p < points.size(); ++p)
       if (wanted[segment_of[p]]) members[fill[segment_of[p]]++] = p;
+  }
+  // Candidates in Morton order of their first point: neighbouring candidates share most of
+  // their points, and the points are in the input order (any order), so this keeps them in
+  // cache (1M-point fandisk: the test 2x faster). The order changes no measurement.
+  {
+    std::vector<Vec3> firsts(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      firsts[i] = first[candidates[i]] < first[candidates[i] + 1]
+                      ? points[members[first[candidates[i]]]]
+                      : Vec3(0, 0, 0);
+    const std::vector<Index> order = detail::morton_order(firsts);
+    if (order.size() == candidates.size()) {
+      std::vector<Index> sorted(candidates.size());
+      for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = candidates[order[i]];
+      candidates.swap(sorted);
+    }
   }
   // Each thread has its own test (its scratch is one index per point); every candidate is
   // measured on its own, so the result does not depend on the threads.

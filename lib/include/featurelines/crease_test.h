@@ -42,6 +42,7 @@ class CreaseTest {
   /// `normals` unoriented unit normals, `one_rings` the 1-ring of every point (step 1).
   CreaseTest(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
              const IndexLists& one_rings, const CreaseTestParameters& parameters);
+  ~CreaseTest();
 
   /// Measures the candidate made of the points `seeds` (a small segment: a few points
   /// across or along the crease). How: the points within 2r of the seeds' centroid are
@@ -58,6 +59,11 @@ class CreaseTest {
   const IndexLists& one_rings_;
   CreaseTestParameters parameters_;
   std::vector<Index> slot_;  // per point: its place in the gathered list, or none
+  // Scratch of measure, kept between candidates: the gathered points (index, squared
+  // distance to the seeds' centroid, oriented normal) and those seen beyond the outer radius.
+  struct Gathered;
+  std::vector<Gathered> gathered_;
+  std::vector<Index> far_;
 };
 
 /// The crease angle (degrees) at every present vertex of `graph` that is a small segment
