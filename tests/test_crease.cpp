@@ -186,8 +186,8 @@ TEST_CASE("every line vertex carries its crease angle, in the result and on the 
     shallow += a < 21 ? 1 : 0;
     sum += a;
   }
-  // Below the threshold only the lone vertices kept between two clear creases (a corner's
-  // third face in the outer fit).
+  // Below the threshold at most a few vertices (a gap vertex takes its neighbours' angle,
+  // a corner made by close_gaps the mean of its neighbours').
   CHECK(shallow <= r.lines.n_vertices() / 10);
   // The cube's edges are right angles.
   CHECK(sum / r.lines.n_vertices() == Approx(90).margin(12));

@@ -209,10 +209,9 @@ TEST_CASE("face loops: the lines found on a sampled cube bound its six faces") {
   CHECK(face_loops(result.lines) == face_loops(result.lines));  // deterministic
 }
 
-// Known regression (issue 11): the two-scale crease test drops line vertices next to some
-// corners, where its outer fit sees a third face, and one face loop of this cube then
-// runs across a corner. Kept visible here until the crease test protects corners.
-TEST_CASE("face loops: with the defaults, the sampled cube's six faces", "[!mayfail]") {
+// Issue 11: next to a corner the crease test's outer fit sees a third face and fails a
+// vertex or two of a crease; they stay (a gap in a crease), so every face loop closes.
+TEST_CASE("face loops: with the defaults, the sampled cube's six faces") {
   const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 8000, 7);
   const Result result = extract_feature_lines(points, {});
   std::set<std::pair<int, int>> faces;

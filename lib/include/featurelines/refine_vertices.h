@@ -28,7 +28,9 @@ struct RefinementParameters {
   /// user asked for: they are removed from the graph. 0 keeps every vertex.
   double min_crease_angle_degrees = 0.0;
   /// Ours (issue 11): also remove the vertices whose two-scale crease angle
-  /// (crease_test.h) is below min_crease_angle_degrees: a smooth bend, not a crease.
+  /// (crease_test.h) is below min_crease_angle_degrees: a smooth bend, not a crease. A gap
+  /// of one or two such vertices in a crease (each way along the line reaches a passing
+  /// vertex within two edges) stays: near a corner the outer fit sees a third face.
   bool two_scale_crease_test = false;
   CreaseTestParameters crease_test;
 };
@@ -38,7 +40,7 @@ struct RefinementParameters {
 /// neighbourhood. Other vertices and vertices without two such planes stay. Positions are
 /// indexed by graph slot. Vertices on too shallow a crease are removed from `graph`.
 /// `crease_angles`, if given, receives the two-scale crease angle per slot (NaN where none
-/// was measured). Deterministic.
+/// was measured, and at the gap vertices kept in a crease). Deterministic.
 void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
                      const FirstOrderSegmentation& step1, const SegmentGraph& g_all,
                      const RefinementParameters& parameters, std::vector<Vec3>& positions,
