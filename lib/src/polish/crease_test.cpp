@@ -3,8 +3,8 @@
 
 #include "featurelines/errors.h"
 
-#include "local_pca.h"
-#include "spatial_order.h"
+#include "internal/local_pca.h"
+#include "internal/spatial_order.h"
 
 #include <Eigen/Dense>
 
