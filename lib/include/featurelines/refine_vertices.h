@@ -29,8 +29,9 @@ struct RefinementParameters {
   double min_crease_angle_degrees = 0.0;
   /// Ours (issue 11): also remove the vertices whose two-scale crease angle
   /// (crease_test.h) is below min_crease_angle_degrees: a smooth bend, not a crease. A gap
-  /// of one or two such vertices in a crease (each way along the line reaches a passing
-  /// vertex within two edges) stays: near a corner the outer fit sees a third face.
+  /// of one or two such vertices in a crease (each way along the line reaches, within two
+  /// edges, a passing vertex with a further passing neighbour) stays: near a corner the
+  /// outer fit sees a third face.
   bool two_scale_crease_test = false;
   CreaseTestParameters crease_test;
 };

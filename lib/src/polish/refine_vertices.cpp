@@ -84,19 +84,33 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     if (v >= segment_count || g_all.is_large[v]) continue;
     if (parameters.two_scale_crease_test && bend(v)) {
       // A bend runs along the line: a gap of one or two failing vertices in a crease (every
-      // way out of it reaches a passing vertex within two edges) is a crease whose outer fit
-      // saw a third surface (a corner, a nearby parallel crease), so it stays. Measured
-      // (prismatic and curved sets, 0 and 0.2% noise): closed loops 172 -> 193 (chamfered
-      // cube 9 -> 21 of 26, fandisk 11 -> 12 of 12), curved mean F1 at 0.2% 0.723 -> 0.743,
-      // smooth controls still without lines. Longer gaps let lines creep along fillet rims.
+      // way out of it reaches, within two edges, a crease that goes on, or a clear crease
+      // next to v) is a crease whose outer fit saw a third surface (a corner, a nearby
+      // parallel crease), so it stays. Measured (bench/run_quality.sh --peers none):
+      // closed loops of the prismatic set 313 -> 331 (chamfered cube 9 -> 16 of 26, fandisk
+      // 11 -> 12 of 12), curved mean F1 at 0.2% 0.719 -> 0.739, smooth controls still
+      // without lines. Without "goes on" a noisy ellipsoid (0.5%) gets 0.16 diagonals of
+      // lines; longer gaps let lines creep along fillet rims.
       const auto passes = [&](Index w) {
         return !std::isnan(angles[w]) && angles[w] >= parameters.min_crease_angle_degrees;
       };
+      // A crease goes on beyond w (entered from `from`): w passes and so does a further
+      // neighbour. A noisy bend has passing vertices too, but one by one.
+      const auto crease_goes_on = [&](Index w, Index from) {
+        if (!passes(w)) return false;
+        for (Index x : graph.neighbors(w))
+          if (x != from && passes(x)) return true;
+        return false;
+      };
+      // A clear crease (twice the threshold) next to v also counts on its own.
+      const auto clear = [&](Index w) {
+        return !std::isnan(angles[w]) && angles[w] >= 2 * parameters.min_crease_angle_degrees;
+      };
       bool in_gap = graph.degree(v) >= 2;
       for (Index w : graph.neighbors(v)) {
-        bool reaches = passes(w);
+        bool reaches = crease_goes_on(w, v) || clear(w);
         for (Index u : graph.neighbors(w))
-          reaches = reaches || (u != v && passes(u));
+          reaches = reaches || (u != v && !passes(w) && crease_goes_on(u, w));
         in_gap = in_gap && reaches;
       }
       if (!in_gap) {
