@@ -1,6 +1,8 @@
 // Small helpers shared by the tests that write files.
 #pragma once
 
+#include "internal/splitmix64.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,16 +42,12 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-/// The tests' own generator (splitmix64), so the fixtures are the same on every platform.
+/// The tests' own generator (the library's splitmix64), so the fixtures are the same on
+/// every platform.
 class Random {
  public:
   explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return state_.next(); }
   double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
   double gaussian() {  // Box-Muller
@@ -58,7 +56,7 @@ class Random {
   }
 
  private:
-  std::uint64_t state_;
+  detail::SplitMix64 state_;
 };
 
 /// The whole content of a file ("" if it cannot be read).

@@ -4,6 +4,8 @@
 #include "featurelines/errors.h"
 #include "featurelines/prune_branches.h"
 
+#include "internal/geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -87,7 +89,7 @@ FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& pos
       area += ((p - origin) % (q - origin)) * 0.5f;
       perimeter += (q - p).norm();
     }
-    return perimeter > 0 ? 4 * M_PI * area.norm() / (perimeter * perimeter) : 0.0;
+    return perimeter > 0 ? 4 * detail::kPi * area.norm() / (perimeter * perimeter) : 0.0;
   };
   Index stamp = 0;
   for (std::size_t i : order) {
@@ -146,7 +148,7 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Ve
   if (positions.size() != graph.slot_count())
     throw InvalidInput("remove_spikes_at_junctions: one position per graph vertex slot is needed");
   if (!(max_angle_degrees > 0)) return graph;
-  const double min_cos = std::cos(max_angle_degrees * M_PI / 180.0);
+  const double min_cos = std::cos(detail::radians(max_angle_degrees));
   // Within two edges of a junction: the spike's neighbour may itself be a spike's leftover.
   auto near_junction = [&](Index v) {
     for (Index u : graph.neighbors(v)) {

@@ -5,6 +5,7 @@
 #include "graph/branch_search.h"
 #include "featurelines/errors.h"
 #include "graph/graph_checks.h"
+#include "internal/geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,24 +16,13 @@ namespace featurelines {
 
 namespace {
 
-constexpr double half_pi = 1.57079632679489661923;
+constexpr double half_pi = detail::kPi / 2;
 
-/// Angle in radians between two vectors, computed in double; -1 when one of them has zero
-/// length (coincident representative points): no angle, so no rule fires on it and it is
-/// the least preferred candidate.
-double angle_between(const Vec3& u, const Vec3& v) {
-  const double ux = u[0], uy = u[1], uz = u[2], vx = v[0], vy = v[1], vz = v[2];
-  const double nu = std::sqrt(ux * ux + uy * uy + uz * uz);
-  const double nv = std::sqrt(vx * vx + vy * vy + vz * vz);
-  if (!(nu > 0.0) || !(nv > 0.0)) return -1.0;
-  const double c = (ux * vx + uy * vy + uz * vz) / (nu * nv);
-  return std::acos(std::clamp(c, -1.0, 1.0));
-}
-
-double distance(const Vec3& a, const Vec3& b) {
-  const double dx = double(a[0]) - b[0], dy = double(a[1]) - b[1], dz = double(a[2]) - b[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
+// angle_between gives kNoAngle (< 0) when one vector has zero length (coincident
+// representative points): no angle, so no rule fires on it (the callers skip a negative
+// angle) and it is the least preferred candidate (the largest angle wins).
+using detail::angle_between;
+using detail::distance;
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 #include "featurelines/pruned_mst.h"
 
 #include "graph/graph_checks.h"
+#include "internal/geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,10 +35,7 @@ struct HeavierFirst {
   }
 };
 
-double distance(const Vec3& a, const Vec3& b) {
-  const double dx = double(a[0]) - b[0], dy = double(a[1]) - b[1], dz = double(a[2]) - b[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
+using detail::distance;
 
 }  // namespace
 

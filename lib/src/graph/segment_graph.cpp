@@ -3,7 +3,7 @@
 
 #include "featurelines/errors.h"
 #include "graph/graph_checks.h"
-#include "internal/spatial_order.h"
+#include "internal/parallel.h"
 
 #include <algorithm>
 #include <array>

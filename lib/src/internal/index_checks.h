@@ -6,7 +6,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/types.h"
 
-#include "internal/spatial_order.h"
+#include "internal/parallel.h"
 
 #include <algorithm>
 #include <cstdint>

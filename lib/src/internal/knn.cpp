@@ -9,6 +9,8 @@
 #include "featurelines/segmentation.h"
 
 #include "internal/large_buffers.h"
+#include "internal/knn.h"
+#include "internal/parallel.h"
 #include "internal/spatial_order.h"
 
 #include <nanoflann.hpp>

@@ -3,6 +3,7 @@
 // per point, then taken in a fixed order), so the threshold changes the speed only.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace featurelines::detail {
@@ -18,6 +19,11 @@ std::int64_t parallel_minimum();
 /// determinism tests reach the parallel paths on small clouds. Not thread-safe against a
 /// running pipeline; set it before, restore it after (ParallelMinimumForTests does both).
 void set_parallel_minimum_for_tests(std::int64_t minimum);
+
+/// Points per block where per-point results of a parallel loop are gathered per block and
+/// then taken in block order (deterministic for any thread count and schedule): enough
+/// blocks for a dynamic schedule to balance, few enough that their buffers cost nothing.
+constexpr std::size_t kPointBlock = 16384;
 
 /// Sets the threshold for its lifetime (tests).
 class ParallelMinimumForTests {

@@ -3,42 +3,14 @@
 // the results mapped back are bit for bit those of the input order.
 #pragma once
 
-#include "featurelines/segmentation.h"
 #include "featurelines/types.h"
-#include "internal/parallel.h"
 
-#include <cstdint>
 #include <vector>
 
 namespace featurelines::detail {
 
-/// Points per block where per-point results of a parallel loop are gathered per block and
-/// then taken in block order (deterministic for any thread count and schedule): enough
-/// blocks for a dynamic schedule to balance, few enough that their buffers cost nothing.
-constexpr std::size_t kPointBlock = 16384;
-
 /// The points' indices sorted along a Morton (Z-order) curve of their bounding cube, ties
 /// by index. Empty when a coordinate is not finite (then nothing is reordered).
 std::vector<Index> morton_order(const std::vector<Vec3>& points);
-
-/// k_nearest_neighbors, ties broken by rank[i] instead of i (rank: a permutation; null
-/// means the identity). The lists hold indices into `points`, ordered by (distance, rank).
-IndexLists k_nearest_neighbors_ranked(const std::vector<Vec3>& points, int k,
-                                      const Index* rank);
-
-/// one_ring_neighborhoods, each list sorted by rank instead of by index. `on_hull`, if
-/// given, receives per point whether it lies on the hull of its projected neighbours (its
-/// Voronoi cell reaches beyond twice the farthest one).
-IndexLists one_ring_neighborhoods_ranked(const std::vector<Vec3>& points,
-                                         const IndexLists& k_neighbors, const Index* rank,
-                                         std::vector<char>* on_hull = nullptr);
-
-/// grow_regions on points stored in another order: position i holds input point rank[i]
-/// (position[rank[i]] == i), the 1-rings (sorted by rank) and normals are in storage
-/// order (both null: stored in the input order). The segments, their ids and sizes are
-/// those grow_regions gives on the input order; the labels are per stored point.
-Segmentation grow_regions_ranked(const IndexLists& one_rings, const std::vector<Vec3>& normals,
-                                 const SegmentationParameters& parameters, const Index* rank,
-                                 const Index* position);
 
 }  // namespace featurelines::detail

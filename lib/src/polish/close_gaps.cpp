@@ -3,6 +3,8 @@
 
 #include "featurelines/errors.h"
 
+#include "internal/geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -12,7 +14,7 @@ namespace {
 
 constexpr Index kNone = ~Index(0);
 // Phase 2 joins an end only to a line that makes at least this angle with its direction.
-constexpr double kMinCrossingAngle = 30.0 * M_PI / 180.0;
+constexpr double kMinCrossingAngle = detail::radians(30.0);
 
 struct Candidate {
   double cost;
@@ -24,10 +26,11 @@ struct Candidate {
   }
 };
 
+// Here a zero vector (coincident points) counts as pointing away: angle pi, so it never
+// passes the direction test of a join and always "crosses".
 double angle_between(const Vec3& u, const Vec3& v) {
-  const double nu = u.norm(), nv = v.norm();
-  if (nu == 0 || nv == 0) return M_PI;
-  return std::acos(std::clamp(double(u | v) / (nu * nv), -1.0, 1.0));
+  const double angle = detail::angle_between(u, v);
+  return angle == detail::kNoAngle ? detail::kPi : angle;
 }
 
 // The direction in which the line leaves its end `p`: from the vertex up to `edges` steps
@@ -85,7 +88,7 @@ FeatureGraph close_gaps(FeatureGraph graph, std::vector<Vec3>& positions,
     throw InvalidInput("close_gaps: direction_edges must be >= 1");
   if (parameters.max_gap == 0) return graph;
   const double max_gap = parameters.max_gap;
-  const double max_angle = parameters.max_angle_degrees * M_PI / 180.0;
+  const double max_angle = detail::radians(parameters.max_angle_degrees);
   const int exclusion_hops = 2 * parameters.direction_edges + 2;
 
   std::vector<Index> ends;

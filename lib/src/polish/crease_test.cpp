@@ -3,6 +3,7 @@
 
 #include "featurelines/errors.h"
 
+#include "internal/geometry.h"
 #include "internal/local_pca.h"
 
 #include <Eigen/Dense>
@@ -16,7 +17,7 @@ namespace featurelines {
 namespace {
 
 constexpr Index kNone = ~Index(0);
-constexpr double kDegrees = 180.0 / M_PI;
+constexpr double kDegrees = 180.0 / detail::kPi;
 
 // A least-squares plane: sums relative to an origin near the points (no cancellation).
 struct PlaneSums {

@@ -3,6 +3,8 @@
 
 #include "featurelines/errors.h"
 
+#include "internal/geometry.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -72,8 +74,8 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
            angles[v] < parameters.min_crease_angle_degrees;
   };
 
-  const double min_sin = std::sin(parameters.min_plane_angle_degrees * M_PI / 180.0);
-  const double min_crease_cos = std::cos(parameters.min_crease_angle_degrees * M_PI / 180.0);
+  const double min_sin = std::sin(detail::radians(parameters.min_plane_angle_degrees));
+  const double min_crease_cos = std::cos(detail::radians(parameters.min_crease_angle_degrees));
   std::vector<Index> shallow;
   std::vector<Index> seen(points.size(), kUnseen);
   std::vector<Index> frontier, next;

@@ -9,10 +9,12 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "internal/geometry.h"
 #include "internal/index_checks.h"
 #include "internal/large_buffers.h"
 #include "internal/local_pca.h"
-#include "internal/spatial_order.h"
+#include "internal/parallel.h"
+#include "segmentation/ranked.h"
 
 #include <omp.h>
 
@@ -51,7 +53,7 @@ constexpr double kOnLineFraction = 1e-9;
 constexpr double kBorderCentroidFraction = 0.25;
 /// ... and they leave an angular gap wider than this (radians, 110 degrees: inside a
 /// uniformly sampled region of 15 neighbours the widest gap is about 80 degrees).
-constexpr double kBorderGap = 110.0 * 3.14159265358979323846 / 180.0;
+constexpr double kBorderGap = detail::radians(110.0);
 
 struct CellVertex {
   double x, y;
@@ -207,7 +209,7 @@ void one_ring_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors,
       for (std::size_t j = 0; j < k; ++j)
         if (s.usable[j]) s.angle.push_back(std::atan2(s.v[j], s.u[j]));
       std::sort(s.angle.begin(), s.angle.end());
-      constexpr double kTwoPi = 2 * 3.14159265358979323846;
+      constexpr double kTwoPi = 2 * detail::kPi;
       double gap = s.angle.front() + kTwoPi - s.angle.back(), gap_from = s.angle.back();
       for (std::size_t j = 1; j < s.angle.size(); ++j)
         if (s.angle[j] - s.angle[j - 1] > gap) {

@@ -5,7 +5,7 @@
 
 #include "internal/large_buffers.h"
 #include "internal/local_pca.h"
-#include "internal/spatial_order.h"
+#include "internal/parallel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,8 @@
 
 #include "featurelines/errors.h"
 
-#include "internal/spatial_order.h"
+#include "internal/geometry.h"
+#include "internal/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ std::size_t peel_crease_boundaries(const IndexLists& one_rings, const std::vecto
   if (parameters.rings < 1) throw InvalidInput("peel_crease_boundaries: rings must be >= 1");
   const std::vector<Index> size = segmentation.segment_size;  // before peeling
   auto large = [&](Index s) { return size[s] >= parameters.large_segment_size; };
-  const double max_cos = std::cos(parameters.min_crease_angle_degrees * M_PI / 180.0);
+  const double max_cos = std::cos(detail::radians(parameters.min_crease_angle_degrees));
 
   constexpr Index kNone = ~Index(0);
   // The scan reads the labels only, so the points are tested in parallel, in blocks whose

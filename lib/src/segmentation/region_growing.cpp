@@ -4,9 +4,12 @@
 #include "featurelines/segmentation.h"
 
 #include "internal/angle_checks.h"
+#include "internal/geometry.h"
 #include "internal/index_checks.h"
 #include "internal/large_buffers.h"
-#include "internal/spatial_order.h"
+#include "internal/parallel.h"
+#include "internal/splitmix64.h"
+#include "segmentation/ranked.h"
 
 #include <algorithm>
 
@@ -23,35 +26,9 @@ namespace {
 
 constexpr Index kUnassigned = std::numeric_limits<Index>::max();
 
-/// splitmix64 (Steele, Lea, Flood 2014): tiny, fast, and specified bit for bit, so the
-/// seeds are the same on every platform and standard library (std::shuffle is not).
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, range), unbiased (Lemire's multiply-and-reject).
-  std::uint64_t below(std::uint64_t range) {
-    __extension__ typedef unsigned __int128 Wide;  // GCC and Clang; __extension__: -Wpedantic
-    Wide m = static_cast<Wide>(next()) * range;
-    std::uint64_t low = static_cast<std::uint64_t>(m);
-    if (low < range) {
-      const std::uint64_t threshold = (0 - range) % range;
-      while (low < threshold) {
-        m = static_cast<Wide>(next()) * range;
-        low = static_cast<std::uint64_t>(m);
-      }
-    }
-    return static_cast<std::uint64_t>(m >> 64);
-  }
-
- private:
-  std::uint64_t state_;
-};
+// The seeds come from splitmix64, the same on every platform and standard library
+// (std::shuffle is not).
+using detail::SplitMix64;
 
 /// The order in which points are offered as seeds: a Fisher-Yates shuffle, so that
 /// "a random point not yet in a segment" is the first unassigned one of this order.
@@ -229,9 +206,8 @@ Segmentation detail::grow_regions_ranked(const IndexLists& one_rings,
                                          const Index* rank, const Index* position) {
   detail::check_threshold_angle(parameters.alpha_degrees, "alpha");
   detail::check_threshold_angle(parameters.beta_degrees, "beta");
-  const double pi = std::acos(-1.0);
-  const double cos_alpha = std::cos(parameters.alpha_degrees * pi / 180);
-  const double cos_beta = std::cos(parameters.beta_degrees * pi / 180);
+  const double cos_alpha = std::cos(detail::radians(parameters.alpha_degrees));
+  const double cos_beta = std::cos(detail::radians(parameters.beta_degrees));
   return grow_on(symmetric_adjacency(one_rings, rank), normals, cos_alpha, cos_beta,
                  parameters.seed, position);
 }
