@@ -13,8 +13,11 @@ add_library(featurelines
   ${FEATURELINES_READER_SOURCES}
   src/internal/large_buffers.cpp
   src/internal/parallel.cpp
-  src/internal/knn.cpp
+  src/internal/morton.cpp
+  src/internal/knn_grid.cpp
+  src/internal/knn_tree.cpp
   src/internal/openmesh_instances.cpp
+  src/segmentation/knn.cpp
   src/segmentation/one_ring.cpp
   src/segmentation/normals.cpp
   src/segmentation/region_growing.cpp

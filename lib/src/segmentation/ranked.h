@@ -9,6 +9,11 @@
 
 namespace featurelines::detail {
 
+/// k_nearest_neighbors, ties broken by rank[i] instead of i (rank: a permutation; null
+/// means the identity). The lists hold indices into `points`, ordered by (distance, rank).
+IndexLists k_nearest_neighbors_ranked(const std::vector<Vec3>& points, int k,
+                                      const Index* rank);
+
 /// one_ring_neighborhoods, each list sorted by rank instead of by index. `on_hull`, if
 /// given, receives per point whether it lies on the hull of its projected neighbours (its
 /// Voronoi cell reaches beyond twice the farthest one).

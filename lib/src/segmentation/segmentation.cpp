@@ -9,7 +9,6 @@
 #include "internal/cloud_checks.h"
 #include "internal/large_buffers.h"
 #include "internal/local_pca.h"
-#include "internal/knn.h"
 #include "internal/parallel.h"
 #include "internal/spatial_order.h"
 #include "segmentation/ranked.h"

@@ -1,124 +1,21 @@
-// k nearest neighbours (the first part of step 1, section 2.2): a uniform grid of cells in
-// Morton order, with a nanoflann KD-tree for the rare queries the grid cannot settle.
-//
-// The paper (figure 8) notes that on perfectly aligned points the k-th neighbour is an
-// arbitrary choice among equidistant points. Here that choice is made deterministic: the
-// neighbours are the k smallest by (squared distance, index), exactly, whatever the tree
-// layout or the thread count.
-#include "featurelines/errors.h"
-#include "featurelines/segmentation.h"
+// The uniform grid of step 1's k-NN search (see knn_grid.h).
+#include "internal/knn_grid.h"
 
 #include "internal/large_buffers.h"
-#include "internal/knn.h"
+#include "internal/morton.h"
 #include "internal/parallel.h"
-#include "internal/spatial_order.h"
 
-#include <nanoflann.hpp>
 #include <omp.h>
 
-#include <cmath>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
-#include <string>
 #include <vector>
 
-namespace featurelines {
+namespace featurelines::detail {
 namespace {
-
-/// nanoflann's duck-typed view of the points vector.
-struct PointCloudAdaptor {
-  const std::vector<Vec3>& points;
-  std::size_t kdtree_get_point_count() const { return points.size(); }
-  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][dim]; }
-  template <class BoundingBox>
-  bool kdtree_get_bbox(BoundingBox&) const {
-    return false;
-  }
-};
-
-/// Squared Euclidean distance in double. The float differences are exact in double, so
-/// two equal distances compare equal and the tie goes to the index, reproducibly.
-struct SquaredDistance {
-  using ElementType = float;
-  using DistanceType = double;
-
-  explicit SquaredDistance(const PointCloudAdaptor& cloud) : data(cloud) {}
-
-  double evalMetric(const float* a, std::uint32_t b, std::size_t) const {
-    const Vec3& q = data.points[b];
-    const double dx = double(a[0]) - double(q[0]);
-    const double dy = double(a[1]) - double(q[1]);
-    const double dz = double(a[2]) - double(q[2]);
-    return dx * dx + dy * dy + dz * dz;
-  }
-  template <class U, class V>
-  double accum_dist(U a, V b, std::size_t) const {
-    const double d = double(a) - double(b);
-    return d * d;
-  }
-
-  const PointCloudAdaptor& data;
-};
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<SquaredDistance, PointCloudAdaptor, 3,
-                                                   std::uint32_t>;
-
-/// A nanoflann result set keeping the `capacity` smallest (distance, index) pairs, the
-/// query point itself left out (by index, so its duplicates are kept as neighbours).
-class NearestByDistanceThenIndex {
- public:
-  /// `bound`: a squared distance within which at least `capacity` points other than
-  /// `self` are known to lie; it prunes the search from the start.
-  NearestByDistanceThenIndex(Index self, std::size_t capacity, Index* indices,
-                             double* distances, double bound, const Index* rank)
-      : self_(self), capacity_(capacity), indices_(indices), distances_(distances),
-        bound_(inflated(bound)), rank_(rank) {}
-
-  bool addPoint(double distance, std::uint32_t index) {
-    if (index == self_) return true;
-    if (count_ == capacity_ &&
-        !before(distance, index, distances_[capacity_ - 1], indices_[capacity_ - 1]))
-      return true;
-    std::size_t slot = count_ < capacity_ ? count_++ : capacity_ - 1;
-    while (slot > 0 && before(distance, index, distances_[slot - 1], indices_[slot - 1])) {
-      distances_[slot] = distances_[slot - 1];
-      indices_[slot] = indices_[slot - 1];
-      --slot;
-    }
-    distances_[slot] = distance;
-    indices_[slot] = index;
-    return true;
-  }
-
-  /// nanoflann offers a leaf point only when its distance is strictly below this, and
-  /// prunes a cell when its lower bound is above it. Inflated a little so that points at
-  /// exactly the current worst distance (ties) still reach addPoint, which decides by
-  /// index; the margin also covers rounding in the tree's incremental cell bounds.
-  double worstDist() const {
-    return count_ < capacity_ ? bound_ : inflated(distances_[capacity_ - 1]);
-  }
-  bool full() const { return count_ == capacity_; }
-  std::size_t size() const { return count_; }
-
- private:
-  static double inflated(double squared_distance) {
-    return squared_distance * (1.0 + 1e-9) + std::numeric_limits<double>::min();
-  }
-  bool before(double d, Index i, double other_d, Index other_i) const {
-    return d < other_d ||
-           (d == other_d && (rank_ ? rank_[i] < rank_[other_i] : i < other_i));
-  }
-
-  Index self_;
-  std::size_t capacity_;
-  std::size_t count_ = 0;
-  Index* indices_;
-  double* distances_;
-  double bound_;
-  const Index* rank_;
-};
 
 // ---- The grid ------------------------------------------------------------------------
 //
@@ -137,99 +34,6 @@ constexpr double kTargetOccupancy = 6.0;
 constexpr int kMaxRing = 4;
 /// Cells the ball of the k-th distance may span before a query goes to the tree.
 constexpr std::int64_t kMaxBallCells = 1000;
-
-std::uint64_t spread_bits(std::uint64_t x) {
-  x &= 0x1fffffull;
-  x = (x | x << 32) & 0x1f00000000ffffull;
-  x = (x | x << 16) & 0x1f0000ff0000ffull;
-  x = (x | x << 8) & 0x100f00f00f00f00full;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-  x = (x | x << 2) & 0x1249249249249249ull;
-  return x;
-}
-
-std::uint32_t compact_bits(std::uint64_t x) {
-  x &= 0x1249249249249249ull;
-  x = (x ^ (x >> 2)) & 0x10c30c30c30c30c3ull;
-  x = (x ^ (x >> 4)) & 0x100f00f00f00f00full;
-  x = (x ^ (x >> 8)) & 0x1f0000ff0000ffull;
-  x = (x ^ (x >> 16)) & 0x1f00000000ffffull;
-  x = (x ^ (x >> 32)) & 0x1fffffull;
-  return std::uint32_t(x);
-}
-
-std::uint64_t morton(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-  return spread_bits(x) | (spread_bits(y) << 1) | (spread_bits(z) << 2);
-}
-
-struct KeyIndex {
-  std::uint64_t key;
-  Index index;
-};
-
-/// LSD radix sort by key, 11 bits a pass, only over the bits in use; stable, so equal keys
-/// keep the index order and the layout is deterministic. On big arrays each thread counts
-/// and scatters its own contiguous chunk, the chunks' places per digit in chunk order: the
-/// same stable result for any thread count.
-void radix_sort(std::vector<KeyIndex>& a, int bits) {
-  const std::size_t n = a.size();
-  std::vector<KeyIndex> b = detail::large_vector<KeyIndex>(n);
-  constexpr int kDigit = 11;
-  constexpr std::size_t kBuckets = std::size_t(1) << kDigit;
-  const bool parallel = std::int64_t(n) > detail::parallel_minimum();
-  const std::size_t chunks = parallel ? std::size_t(std::max(1, omp_get_max_threads())) : 1;
-  std::vector<std::size_t> count(chunks * kBuckets);  // [chunk][digit]
-  for (int shift = 0; shift < bits; shift += kDigit) {
-    const auto digit = [shift](const KeyIndex& e) {
-      return std::size_t((e.key >> shift) & (kBuckets - 1));
-    };
-#pragma omp parallel if (parallel)
-    {
-#pragma omp for schedule(static)
-      for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
-        std::size_t* mine = count.data() + std::size_t(c) * kBuckets;
-        std::fill(mine, mine + kBuckets, 0);
-        for (std::size_t i = n * std::size_t(c) / chunks, last = n * std::size_t(c + 1) / chunks;
-             i < last; ++i)
-          ++mine[digit(a[i])];
-      }
-#pragma omp single
-      {
-        std::size_t sum = 0;
-        for (std::size_t d = 0; d < kBuckets; ++d)
-          for (std::size_t t = 0; t < chunks; ++t) {
-            const std::size_t here = count[t * kBuckets + d];
-            count[t * kBuckets + d] = sum;
-            sum += here;
-          }
-      }
-#pragma omp for schedule(static)
-      for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
-        std::size_t* mine = count.data() + std::size_t(c) * kBuckets;
-        for (std::size_t i = n * std::size_t(c) / chunks, last = n * std::size_t(c + 1) / chunks;
-             i < last; ++i)
-          b[mine[digit(a[i])]++] = a[i];
-      }
-    }
-    a.swap(b);
-  }
-}
-
-/// The bounding cube of the points: its low corner and its edge (1 for a single point).
-/// False when a coordinate is not finite.
-bool bounding_cube(const std::vector<Vec3>& points, double lo[3], double& extent) {
-  double hi[3];
-  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = points[0][d];
-  for (const Vec3& p : points)
-    for (int d = 0; d < 3; ++d) {
-      if (!std::isfinite(p[d])) return false;
-      lo[d] = std::min(lo[d], double(p[d]));
-      hi[d] = std::max(hi[d], double(p[d]));
-    }
-  extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (!(extent > 0)) extent = 1;
-  return true;
-}
 
 struct GridPoint {
   float x, y, z;
@@ -277,8 +81,8 @@ struct FilterScratch {
   std::vector<std::uint32_t> pass;
 };
 
-/// The k nearest so far of one query, sorted by (distance, index); same order as
-/// NearestByDistanceThenIndex.
+/// The k nearest so far of one query, sorted by (distance, index); the same order as the
+/// tree's (knn_tree.cpp).
 class TopK {
  public:
   /// `bound`: a squared distance within which at least k points other than `self` are
@@ -351,7 +155,7 @@ class TopK {
   double worst() const { return distance_[k_ - 1]; }
   const Index* indices() const { return index_; }
 
-  static constexpr std::size_t kCapacity = 64;
+  static constexpr std::size_t kCapacity = KnnGrid::kMaxK;
 
  private:
   Index rank_of(Index i) const { return rank_ ? rank_[i] : i; }
@@ -374,6 +178,8 @@ class TopK {
   double distance_[kCapacity];
   Index index_[kCapacity];
 };
+
+}  // namespace
 
 class Grid {
  public:
@@ -680,155 +486,21 @@ class Grid {
   std::vector<Index> hash_;
 };
 
-/// The tree's answer for the given queries (all when `queries` is null), in leaf order.
-void tree_neighbors(const std::vector<Vec3>& points, std::size_t kk,
-                    const std::vector<Index>* queries, const Index* rank, Index* items) {
-  const PointCloudAdaptor adaptor{points};
-  // Leaf size 16: for k around 15 a little faster than nanoflann's default 10.
-  KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  const std::int64_t count = std::int64_t(queries ? queries->size() : points.size());
-#pragma omp parallel
-  {
-    // One scratch buffer per thread, none per point.
-    std::vector<double> distances(kk);
-    const Vec3* previous = nullptr;  // this thread's previous query
-    double previous_kth = 0;         // and the distance of its k-th neighbour
-    // Queries in the tree's leaf order, not the index order: consecutive queries then
-    // walk the same leaves, which stay in cache. Each point writes only its own slots.
-#pragma omp for schedule(static)
-    for (std::int64_t position = 0; position < count; ++position) {
-      const std::size_t i = queries ? (*queries)[std::size_t(position)]
-                                    : tree.vAcc[std::size_t(position)];
-      // The previous query's k neighbours and itself lie within d_k(prev) + |p - prev| of
-      // p: at least k points besides p. That bound prunes from the first leaf on; it
-      // changes the work, never the answer.
-      double bound = std::numeric_limits<double>::max();
-      if (previous != nullptr) {
-        const double r = std::sqrt(previous_kth) +
-                         std::sqrt(SquaredDistance(adaptor).evalMetric(
-                             points[i].data(), std::uint32_t(previous - points.data()), 3));
-        bound = r * r;
-      }
-      NearestByDistanceThenIndex found(Index(i), kk, items + i * kk, distances.data(), bound,
-                                       rank);
-      tree.findNeighbors(found, points[i].data(), nanoflann::SearchParams());
-      previous = &points[i];
-      previous_kth = distances[kk - 1];
-    }
-  }
+KnnGrid::KnnGrid() : grid_(std::make_unique<Grid>()) {}
+KnnGrid::~KnnGrid() = default;
+
+bool KnnGrid::build(const std::vector<Vec3>& points) { return grid_->build(points); }
+
+std::vector<std::vector<Index>> KnnGrid::duplicate_groups(std::size_t limit,
+                                                          const Index* rank) const {
+  return grid_->duplicate_groups(limit, rank);
 }
 
-/// The k nearest of every point of a cloud with groups of more than k+1 equal points
-/// (`groups`, see Grid::duplicate_groups), exactly as if searched on the whole cloud, in
-/// time proportional to the cloud: a search among all copies would compare each copy with
-/// every other. Within a group every distance is 0, so ties go by rank: a copy among its
-/// group's k+1 lowest ranks has the other k of them as its neighbours, any other copy the
-/// k lowest; and a point outside the group can take at most k copies, the k lowest. So the
-/// k+1 lowest copies stand for the group in the search; the other copies get the k lowest.
-IndexLists neighbors_without_large_duplicate_groups(
-    const std::vector<Vec3>& points, std::size_t kk, const Index* rank,
-    const std::vector<std::vector<Index>>& groups) {
-  const std::size_t n = points.size();
-  std::vector<char> dropped(n, 0);
-  for (const auto& group : groups)
-    for (std::size_t j = kk + 1; j < group.size(); ++j) dropped[group[j]] = 1;
-  std::vector<Index> kept;  // index in the reduced cloud -> input index, in input order
-  for (std::size_t i = 0; i < n; ++i)
-    if (!dropped[i]) kept.push_back(Index(i));
-  std::vector<Vec3> reduced(kept.size());
-  std::vector<Index> reduced_rank(kept.size());
-  for (std::size_t r = 0; r < kept.size(); ++r) {
-    reduced[r] = points[kept[r]];
-    reduced_rank[r] = rank ? rank[kept[r]] : kept[r];  // same order as the ranks they stand for
-  }
-  const IndexLists found =
-      detail::k_nearest_neighbors_ranked(reduced, int(kk), reduced_rank.data());
-
-  IndexLists result;
-  result.offsets.resize(n + 1);
-  for (std::size_t i = 0; i <= n; ++i) result.offsets[i] = Index(i * kk);
-  detail::reserve_large(result.items, n * kk);
-  result.items.resize(n * kk);
-  for (std::size_t r = 0; r < kept.size(); ++r) {
-    Index* out = result.items.data() + std::size_t(kept[r]) * kk;
-    for (Index q : found[r]) *out++ = kept[q];
-  }
-  for (const auto& group : groups)
-    for (std::size_t j = kk + 1; j < group.size(); ++j)
-      std::copy(group.begin(), group.begin() + std::ptrdiff_t(kk),
-                result.items.begin() + std::ptrdiff_t(std::size_t(group[j]) * kk));
-  return result;
-}
-
-}  // namespace
-
-std::vector<Index> detail::morton_order(const std::vector<Vec3>& points) {
-  const std::size_t n = points.size();
-  if (n == 0) return {};
-  double lo[3], extent = 1;
-  if (!bounding_cube(points, lo, extent)) return {};
-  // 10 bits per axis (three radix passes): the order only has to keep neighbours close
-  // in memory; the results never depend on it (ties go by input index).
-  constexpr int kOrderBits = 10;
-  const double scale = double(1u << kOrderBits) / extent;
-  const std::uint32_t top = (1u << kOrderBits) - 1;
-  std::vector<KeyIndex> keys = detail::large_vector<KeyIndex>(n);
-  const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t i = 0; i < count; ++i) {
-    std::uint32_t c[3];
-    for (int d = 0; d < 3; ++d) {
-      const double t = std::floor((double(points[std::size_t(i)][d]) - lo[d]) * scale);
-      c[d] = t <= 0 ? 0u : t >= top ? top : std::uint32_t(t);
-    }
-    keys[std::size_t(i)] = {morton(c[0], c[1], c[2]), Index(i)};
-  }
-  radix_sort(keys, 3 * kOrderBits);
-  std::vector<Index> order = detail::large_vector<Index>(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = keys[i].index;
-  return order;
-}
-
-IndexLists k_nearest_neighbors(const std::vector<Vec3>& points, int k) {
-  return detail::k_nearest_neighbors_ranked(points, k, nullptr);
-}
-
-IndexLists detail::k_nearest_neighbors_ranked(const std::vector<Vec3>& points, int k,
-                                              const Index* rank) {
-  if (k < 1)
-    throw InvalidInput("the number of nearest neighbours k must be at least 1 (got " +
-                       std::to_string(k) + ")");
-  const std::size_t n = points.size();
-  if (n < std::size_t(k) + 1)
-    throw InvalidInput("the point cloud has " + std::to_string(n) +
-                       " points; at least k+1 = " + std::to_string(std::size_t(k) + 1) +
-                       " are needed");
-  const std::size_t kk = std::size_t(k);
-  if (n * kk > std::numeric_limits<Index>::max())
-    throw InvalidInput("the point cloud has " + std::to_string(n) + " points; with k = " +
-                       std::to_string(k) + " their neighbour lists exceed the 32-bit index range");
-
-  IndexLists result;
-  detail::reserve_large(result.offsets, n + 1);
-  result.offsets.resize(n + 1);
-  for (std::size_t i = 0; i <= n; ++i) result.offsets[i] = Index(i * kk);
-  detail::reserve_large(result.items, n * kk);
-  result.items.resize(n * kk);
-
-  Grid grid;
-  const bool grid_usable = grid.build(points);
-  if (grid_usable) {
-    std::vector<std::vector<Index>> groups = grid.duplicate_groups(kk + 1, rank);
-    if (!groups.empty()) return neighbors_without_large_duplicate_groups(points, kk, rank, groups);
-  }
-  if (kk > TopK::kCapacity || !grid_usable) {
-    tree_neighbors(points, kk, nullptr, rank, result.items.data());
-    return result;
-  }
+std::vector<Index> KnnGrid::query_all(std::size_t kk, const Index* rank, Index* items) const {
   // Cells in parallel (dynamic: their sizes differ); each query writes only its own k
   // slots, so the result does not depend on the schedule. The few unsettled queries are
-  // gathered in cell order and answered by the tree.
-  const std::int64_t cells = std::int64_t(grid.cell_count());
+  // gathered and sorted, for the tree.
+  const std::int64_t cells = std::int64_t(grid_->cell_count());
   std::vector<std::vector<Index>> unsettled_of_thread;
 #pragma omp parallel
   {
@@ -839,16 +511,12 @@ IndexLists detail::k_nearest_neighbors_ranked(const std::vector<Vec3>& points, i
     std::vector<Index>& unsettled = unsettled_of_thread[std::size_t(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 256)
     for (std::int64_t c = 0; c < cells; ++c)
-      grid.query_cell(std::size_t(c), kk, rank, result.items.data(), candidates, unsettled,
-                      previous);
+      grid_->query_cell(std::size_t(c), kk, rank, items, candidates, unsettled, previous);
   }
   std::vector<Index> unsettled;
   for (const auto& u : unsettled_of_thread) unsettled.insert(unsettled.end(), u.begin(), u.end());
-  if (!unsettled.empty()) {
-    std::sort(unsettled.begin(), unsettled.end());
-    tree_neighbors(points, kk, &unsettled, rank, result.items.data());
-  }
-  return result;
+  std::sort(unsettled.begin(), unsettled.end());
+  return unsettled;
 }
 
-}  // namespace featurelines
+}  // namespace featurelines::detail
