@@ -3,7 +3,7 @@
 
 #include "featurelines/errors.h"
 #include "graph/graph_checks.h"
-#include "internal/parallel.h"
+#include "internal/block_gather.h"
 
 #include <algorithm>
 #include <array>
@@ -113,30 +113,21 @@ SegmentGraph build_segment_graph(const std::vector<Vec3>& points, const IndexLis
   // so the work is proportional to the number of 1-ring entries (times a log).
   // The pairs are gathered, sorted and made unique per block of points in parallel (a
   // border repeats its pair many times), then once more over the blocks: the same set.
-  constexpr std::size_t kBlock = detail::kPointBlock;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<std::uint64_t>> block_pairs(blocks);
-#pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > detail::parallel_minimum())
-  for (std::int64_t block = 0; block < std::int64_t(blocks); ++block) {
-    std::vector<std::uint64_t>& pairs = block_pairs[std::size_t(block)];
-    const std::size_t last = std::min(n, std::size_t(block + 1) * kBlock);
-    for (std::size_t i = std::size_t(block) * kBlock; i < last; ++i) {
-      const Index a = label[i];
-      for (Index j : one_rings[i]) {
-        const Index b = label[j];
-        if (a == b) continue;
-        const Index lo = std::min(a, b), hi = std::max(a, b);
-        pairs.push_back((static_cast<std::uint64_t>(lo) << 32) | hi);
-      }
-    }
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  }
-  std::vector<std::uint64_t> pairs;
-  for (std::vector<std::uint64_t>& in_block : block_pairs) {
-    pairs.insert(pairs.end(), in_block.begin(), in_block.end());
-    std::vector<std::uint64_t>().swap(in_block);
-  }
+  std::vector<std::vector<std::uint64_t>> block_pairs = detail::gather_per_block<std::uint64_t>(
+      n, [&](std::size_t first, std::size_t last, std::vector<std::uint64_t>& pairs) {
+        for (std::size_t i = first; i < last; ++i) {
+          const Index a = label[i];
+          for (Index j : one_rings[i]) {
+            const Index b = label[j];
+            if (a == b) continue;
+            const Index lo = std::min(a, b), hi = std::max(a, b);
+            pairs.push_back((static_cast<std::uint64_t>(lo) << 32) | hi);
+          }
+        }
+        std::sort(pairs.begin(), pairs.end());
+        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+      });
+  std::vector<std::uint64_t> pairs = detail::concatenate(block_pairs);
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 

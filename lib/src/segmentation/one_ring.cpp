@@ -9,6 +9,7 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "internal/block_gather.h"
 #include "internal/geometry.h"
 #include "internal/index_checks.h"
 #include "internal/large_buffers.h"
@@ -258,32 +259,22 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
         throw InvalidInput("a neighbour list refers to point " + std::to_string(q) +
                            " of a cloud of " + std::to_string(n) + " points");
 
-  // The points are cut into blocks of consecutive indices; a thread takes one block at a
-  // time (dynamic: their costs differ) and appends its lists to the block's own buffer; the
-  // buffers are then copied out in block order. So the result is the same for any thread
-  // count and schedule, and no n x k scratch array is needed.
-  constexpr std::size_t kBlock = detail::kPointBlock;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<Index>> block_items(blocks);
+  // Each block of points appends its lists to its own buffer (internal/block_gather.h); the
+  // buffers are then copied out in block order: the same result for any thread count and
+  // schedule, and no n x k scratch array is needed.
   std::vector<Index> counts = detail::large_vector<Index>(n);
   if (on_hull) on_hull->assign(n, 0);
-#pragma omp parallel if (n > std::size_t(detail::parallel_minimum()))
-  {
-    Scratch scratch(k_max);
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
-      const std::size_t first = std::size_t(b) * kBlock;
-      const std::size_t last = std::min(n, first + kBlock);
-      std::vector<Index>& items = block_items[std::size_t(b)];
-      items.reserve((last - first) * 7);  // a planar Delaunay vertex has 6 neighbours on average
-      for (std::size_t i = first; i < last; ++i) {
-        one_ring_of(points, Index(i), k_neighbors[i], rank, scratch);
-        items.insert(items.end(), scratch.ring.begin(), scratch.ring.end());
-        counts[i] = Index(scratch.ring.size());
-        if (on_hull) (*on_hull)[i] = scratch.on_hull ? 1 : 0;
-      }
-    }
-  }
+  std::vector<std::vector<Index>> block_items = detail::gather_per_block<Index>(
+      n, [k_max] { return Scratch(k_max); },
+      [&](std::size_t first, std::size_t last, std::vector<Index>& items, Scratch& scratch) {
+        items.reserve((last - first) * 7);  // a planar Delaunay vertex has 6 neighbours on average
+        for (std::size_t i = first; i < last; ++i) {
+          one_ring_of(points, Index(i), k_neighbors[i], rank, scratch);
+          items.insert(items.end(), scratch.ring.begin(), scratch.ring.end());
+          counts[i] = Index(scratch.ring.size());
+          if (on_hull) (*on_hull)[i] = scratch.on_hull ? 1 : 0;
+        }
+      });
 
   IndexLists rings;
   detail::reserve_large(rings.offsets, n + 1);
@@ -293,10 +284,10 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
   detail::reserve_large(rings.items, rings.offsets[n]);
   rings.items.resize(rings.offsets[n]);
 #pragma omp parallel for schedule(static) if (n > std::size_t(detail::parallel_minimum()))
-  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+  for (std::int64_t b = 0; b < std::int64_t(block_items.size()); ++b) {
     std::vector<Index>& items = block_items[std::size_t(b)];
     std::copy(items.begin(), items.end(),
-              rings.items.begin() + rings.offsets[std::size_t(b) * kBlock]);
+              rings.items.begin() + rings.offsets[std::size_t(b) * detail::kPointBlock]);
     std::vector<Index>().swap(items);  // release each block as soon as it is copied
   }
   return rings;

@@ -3,8 +3,8 @@
 
 #include "featurelines/errors.h"
 
+#include "internal/block_gather.h"
 #include "internal/geometry.h"
-#include "internal/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,54 +35,50 @@ std::size_t peel_crease_boundaries(const IndexLists& one_rings, const std::vecto
 
   constexpr Index kNone = ~Index(0);
   // The scan reads the labels only, so the points are tested in parallel, in blocks whose
-  // peeled points are then taken in block order: the same list for any thread count.
-  constexpr std::size_t kBlock = detail::kPointBlock;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<Index>> peeled_in_block(blocks);
-#pragma omp parallel if (std::int64_t(n) > detail::parallel_minimum())
-  {
-    // The points met within `rings` steps of p: a few dozen, so a list does.
+  // peeled points are then taken in block order: the same list for any thread count. Per
+  // thread: the points met within `rings` steps of p (a few dozen, so a list does).
+  struct RingScratch {
     std::vector<Index> visited, frontier, next;
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t block = 0; block < std::int64_t(blocks); ++block) {
-      const Index first = Index(std::size_t(block) * kBlock);
-      const Index last = Index(std::min(n, std::size_t(block + 1) * kBlock));
-      for (Index p = first; p < last; ++p) {
-        const Index a = segment_of[p];
-        if (!large(a)) continue;
-        Index b = kNone;  // the other large segment this point borders, the smallest id
-        for (Index q : one_rings[p]) {
-          const Index s = segment_of[q];
-          if (s != a && large(s) && s < b) b = s;
+  };
+  std::vector<std::vector<Index>> peeled_in_block = detail::gather_per_block<Index>(
+      n, [] { return RingScratch(); },
+      [&](std::size_t first, std::size_t last, std::vector<Index>& peeled_here,
+          RingScratch& scratch) {
+        std::vector<Index>& visited = scratch.visited, &frontier = scratch.frontier,
+                          &next = scratch.next;
+        for (Index p = Index(first); p < Index(last); ++p) {
+          const Index a = segment_of[p];
+          if (!large(a)) continue;
+          Index b = kNone;  // the other large segment this point borders, the smallest id
+          for (Index q : one_rings[p]) {
+            const Index s = segment_of[q];
+            if (s != a && large(s) && s < b) b = s;
+          }
+          if (b == kNone) continue;
+          // Each side's normal near p: the mean over its points within `rings` 1-ring steps.
+          Vec3 normal_a(0, 0, 0), normal_b(0, 0, 0);
+          frontier.assign(1, p);
+          visited.assign(1, p);
+          add_oriented(normal_a, normals[p]);
+          for (int ring = 0; ring < parameters.rings; ++ring) {
+            next.clear();
+            for (Index u : frontier)
+              for (Index q : one_rings[u])
+                if (std::find(visited.begin(), visited.end(), q) == visited.end()) {
+                  visited.push_back(q);
+                  next.push_back(q);
+                  if (segment_of[q] == a) add_oriented(normal_a, normals[q]);
+                  else if (segment_of[q] == b) add_oriented(normal_b, normals[q]);
+                }
+            frontier.swap(next);
+          }
+          const float la = normal_a.norm(), lb = normal_b.norm();
+          if (la == 0 || lb == 0) continue;
+          if (std::abs((normal_a | normal_b) / (la * lb)) <= max_cos)
+            peeled_here.push_back(p);
         }
-        if (b == kNone) continue;
-        // Each side's normal near p: the mean over its points within `rings` 1-ring steps.
-        Vec3 normal_a(0, 0, 0), normal_b(0, 0, 0);
-        frontier.assign(1, p);
-        visited.assign(1, p);
-        add_oriented(normal_a, normals[p]);
-        for (int ring = 0; ring < parameters.rings; ++ring) {
-          next.clear();
-          for (Index u : frontier)
-            for (Index q : one_rings[u])
-              if (std::find(visited.begin(), visited.end(), q) == visited.end()) {
-                visited.push_back(q);
-                next.push_back(q);
-                if (segment_of[q] == a) add_oriented(normal_a, normals[q]);
-                else if (segment_of[q] == b) add_oriented(normal_b, normals[q]);
-              }
-          frontier.swap(next);
-        }
-        const float la = normal_a.norm(), lb = normal_b.norm();
-        if (la == 0 || lb == 0) continue;
-        if (std::abs((normal_a | normal_b) / (la * lb)) <= max_cos)
-          peeled_in_block[std::size_t(block)].push_back(p);
-      }
-    }
-  }
-  std::vector<Index> peeled;
-  for (const std::vector<Index>& in_block : peeled_in_block)
-    peeled.insert(peeled.end(), in_block.begin(), in_block.end());
+      });
+  const std::vector<Index> peeled = detail::concatenate(peeled_in_block);
   // Applied after the scan, so the test never sees a half-peeled boundary.
   for (Index p : peeled) {
     --segmentation.segment_size[segment_of[p]];

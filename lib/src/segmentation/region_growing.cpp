@@ -4,6 +4,7 @@
 #include "featurelines/segmentation.h"
 
 #include "internal/angle_checks.h"
+#include "internal/block_gather.h"
 #include "internal/geometry.h"
 #include "internal/index_checks.h"
 #include "internal/large_buffers.h"
@@ -70,19 +71,16 @@ IndexLists symmetric_adjacency(const IndexLists& one_rings, const Index* rank) {
   // Which 1-ring entries are mutual, and the one-sided pairs (p holds q, q does not hold
   // p), gathered per block of points so that their order does not depend on the schedule.
   std::vector<char> mutual = detail::large_vector<char>(one_rings.items.size());
-  constexpr std::size_t kBlock = detail::kPointBlock;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<std::pair<Index, Index>>> one_sided(blocks);  // (q, p)
-#pragma omp parallel for schedule(dynamic, 1) if (parallel)
-  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
-    const std::size_t first = std::size_t(b) * kBlock, last = std::min(n, first + kBlock);
-    for (std::size_t p = first; p < last; ++p)
-      for (Index e = one_rings.offsets[p]; e < one_rings.offsets[p + 1]; ++e) {
-        const Index q = one_rings.items[e];
-        mutual[e] = holds(q, Index(p));
-        if (!mutual[e]) one_sided[std::size_t(b)].emplace_back(q, Index(p));
-      }
-  }
+  std::vector<std::vector<std::pair<Index, Index>>> one_sided =  // (q, p)
+      detail::gather_per_block<std::pair<Index, Index>>(
+          n, [&](std::size_t first, std::size_t last, std::vector<std::pair<Index, Index>>& out) {
+            for (std::size_t p = first; p < last; ++p)
+              for (Index e = one_rings.offsets[p]; e < one_rings.offsets[p + 1]; ++e) {
+                const Index q = one_rings.items[e];
+                mutual[e] = holds(q, Index(p));
+                if (!mutual[e]) out.emplace_back(q, Index(p));
+              }
+          });
   IndexLists incoming;  // row q: the points holding q that q does not hold, by rank
   incoming.offsets = detail::large_vector<Index>(n + 1, 0);
   for (const auto& pairs : one_sided)
