@@ -4,6 +4,7 @@
 #include "featurelines/errors.h"
 
 #include "internal/geometry.h"
+#include "internal/rings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,16 +55,15 @@ void mark_near(const FeatureGraph& g, Index p, int hops, std::vector<Index>& mar
                Index stamp, std::vector<Index>& frontier) {
   frontier.assign(1, p);
   mark[p] = stamp;
-  for (int h = 0; h < hops && !frontier.empty(); ++h) {
-    std::vector<Index> next;
-    for (Index v : frontier)
-      for (Index u : g.neighbors(v))
-        if (mark[u] != stamp) {
-          mark[u] = stamp;
-          next.push_back(u);
-        }
-    frontier.swap(next);
-  }
+  std::vector<Index> next;
+  detail::walk_rings(
+      frontier, next, hops, [&g](Index v) -> const std::vector<Index>& { return g.neighbors(v); },
+      [&](Index u) {
+        if (mark[u] == stamp) return false;
+        mark[u] = stamp;
+        return true;
+      },
+      [](Index) {});
 }
 
 }  // namespace

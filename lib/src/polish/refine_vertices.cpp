@@ -4,6 +4,7 @@
 #include "featurelines/errors.h"
 
 #include "internal/geometry.h"
+#include "internal/rings.h"
 
 #include <Eigen/Dense>
 
@@ -112,35 +113,34 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     fits.clear();
     // A junction may be a corner whose third plane lies further out than the first two.
     const int rings = graph.degree(v) >= 3 ? 2 * parameters.rings : parameters.rings;
-    for (int ring = 0; ring < rings; ++ring) {
-      next.clear();
-      for (Index p : frontier)
-        for (Index q : step1.one_rings[p])
-          if (seen[q] != v) {
-            seen[q] = v;
-            next.push_back(q);
-            const Index s = segment_of[q];
-            if (!g_all.is_large[s]) continue;
-            auto fit = std::find_if(fits.begin(), fits.end(),
-                                    [s](const PlaneFit& f) { return f.segment == s; });
-            if (fit == fits.end()) {
-              fits.emplace_back();
-              fit = fits.end() - 1;
-              fit->segment = s;
-            }
-            const Vec3& n = step1.normals[q];
-            const double sign = fit->count == 0 || n[0] * fit->normal[0] + n[1] * fit->normal[1] +
-                                                           n[2] * fit->normal[2] >= 0
-                                    ? 1.0
-                                    : -1.0;
-            for (int i = 0; i < 3; ++i) {
-              fit->centroid[i] += points[q][i];
-              fit->normal[i] += sign * n[i];
-            }
-            ++fit->count;
+    detail::walk_rings(
+        frontier, next, rings, [&](Index p) { return step1.one_rings[p]; },
+        [&](Index q) {
+          if (seen[q] == v) return false;
+          seen[q] = v;
+          return true;
+        },
+        [&](Index q) {
+          const Index s = segment_of[q];
+          if (!g_all.is_large[s]) return;
+          auto fit = std::find_if(fits.begin(), fits.end(),
+                                  [s](const PlaneFit& f) { return f.segment == s; });
+          if (fit == fits.end()) {
+            fits.emplace_back();
+            fit = fits.end() - 1;
+            fit->segment = s;
           }
-      frontier.swap(next);
-    }
+          const Vec3& n = step1.normals[q];
+          const double sign = fit->count == 0 || n[0] * fit->normal[0] + n[1] * fit->normal[1] +
+                                                         n[2] * fit->normal[2] >= 0
+                                  ? 1.0
+                                  : -1.0;
+          for (int i = 0; i < 3; ++i) {
+            fit->centroid[i] += points[q][i];
+            fit->normal[i] += sign * n[i];
+          }
+          ++fit->count;
+        });
     if (fits.size() < 2) continue;
     // The best-supported planes first (ties by segment id, for determinism).
     std::sort(fits.begin(), fits.end(), [](const PlaneFit& a, const PlaneFit& b) {

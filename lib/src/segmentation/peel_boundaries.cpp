@@ -5,6 +5,7 @@
 
 #include "internal/block_gather.h"
 #include "internal/geometry.h"
+#include "internal/rings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,18 +61,17 @@ std::size_t peel_crease_boundaries(const IndexLists& one_rings, const std::vecto
           frontier.assign(1, p);
           visited.assign(1, p);
           add_oriented(normal_a, normals[p]);
-          for (int ring = 0; ring < parameters.rings; ++ring) {
-            next.clear();
-            for (Index u : frontier)
-              for (Index q : one_rings[u])
-                if (std::find(visited.begin(), visited.end(), q) == visited.end()) {
-                  visited.push_back(q);
-                  next.push_back(q);
-                  if (segment_of[q] == a) add_oriented(normal_a, normals[q]);
-                  else if (segment_of[q] == b) add_oriented(normal_b, normals[q]);
-                }
-            frontier.swap(next);
-          }
+          detail::walk_rings(
+              frontier, next, parameters.rings, [&](Index u) { return one_rings[u]; },
+              [&](Index q) {
+                if (std::find(visited.begin(), visited.end(), q) != visited.end()) return false;
+                visited.push_back(q);
+                return true;
+              },
+              [&](Index q) {
+                if (segment_of[q] == a) add_oriented(normal_a, normals[q]);
+                else if (segment_of[q] == b) add_oriented(normal_b, normals[q]);
+              });
           const float la = normal_a.norm(), lb = normal_b.norm();
           if (la == 0 || lb == 0) continue;
           if (std::abs((normal_a | normal_b) / (la * lb)) <= max_cos)

@@ -1,0 +1,33 @@
+// Private to the library: breadth-first search ring by ring, the neighbourhood walk of
+// several stages (the points within r 1-ring steps, the vertices within h graph edges).
+#pragma once
+
+#include "featurelines/types.h"
+
+#include <vector>
+
+namespace featurelines::detail {
+
+/// Walks `rings` rings out from `frontier` (ring 0, already marked by the caller): for each
+/// ring, the vertices of the previous one in their order, each one's neighbours in list
+/// order; a neighbour for which first_time(u) is true (the caller marks it there) joins the
+/// next ring and is passed to visit(u). So every vertex within `rings` steps is visited
+/// once, in an order fixed by the lists alone. neighbors_of(v) returns an iterable range
+/// (return a reference for a container, or it is copied). `next` is scratch; on return
+/// `frontier` holds the last ring.
+template <class NeighborsOf, class FirstTime, class Visit>
+void walk_rings(std::vector<Index>& frontier, std::vector<Index>& next, int rings,
+                NeighborsOf&& neighbors_of, FirstTime&& first_time, Visit&& visit) {
+  for (int ring = 0; ring < rings && !frontier.empty(); ++ring) {
+    next.clear();
+    for (Index v : frontier)
+      for (Index u : neighbors_of(v))
+        if (first_time(u)) {
+          next.push_back(u);
+          visit(u);
+        }
+    frontier.swap(next);
+  }
+}
+
+}  // namespace featurelines::detail
