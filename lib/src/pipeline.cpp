@@ -18,8 +18,8 @@
 #include "featurelines/polish.h"
 #include "featurelines/segmentation.h"
 
-#include "internal/cloud_checks.h"
 #include "internal/large_buffers.h"
+#include "segmentation/cloud_checks.h"
 
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 #include <omp.h>

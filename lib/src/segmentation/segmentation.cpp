@@ -6,11 +6,11 @@
 #include "featurelines/outliers.h"
 
 #include "internal/angle_checks.h"
-#include "internal/cloud_checks.h"
 #include "internal/large_buffers.h"
 #include "internal/local_pca.h"
 #include "internal/parallel.h"
 #include "internal/spatial_order.h"
+#include "segmentation/cloud_checks.h"
 #include "segmentation/ranked.h"
 
 #include <algorithm>

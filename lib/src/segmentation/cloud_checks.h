@@ -3,7 +3,7 @@
 // the cloud as given).
 #pragma once
 
-#include "featurelines/parameters.h"
+#include "featurelines/segmentation.h"
 #include "featurelines/types.h"
 
 #include <vector>
