@@ -33,6 +33,7 @@ set(FEATURELINES_TESTS
   test_degenerate
   test_paper
   test_invariance
+  test_internal
 )
 # Degenerate input must finish in time proportional to its size: a test that hangs fails
 # by this limit (seconds, also under the sanitizers), never by a timed assertion.
@@ -65,6 +66,10 @@ foreach(name IN LISTS FEATURELINES_TESTS)
     catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT ${timeout})
   endif()
 endforeach()
+# test_internal compiles the private layer's OpenMP templates (internal/block_gather.h).
+if(TARGET test_internal)
+  target_link_libraries(test_internal PRIVATE OpenMP::OpenMP_CXX)
+endif()
 
 # The installed package as a library user sees it (issue 13): cmake --install into a
 # temporary prefix, then a separate project with find_package(featurelines 0.1 REQUIRED)
