@@ -2,6 +2,7 @@
 #include "featurelines/tools/sampling.h"
 
 #include "featurelines/errors.h"
+#include "internal/splitmix64.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -46,13 +47,8 @@ void check_indices(const TriangleMesh& mesh) {
 class Generator {
  public:
   explicit Generator(std::uint64_t seed) {
-    for (auto& s : state_) {
-      seed += 0x9E3779B97F4A7C15ull;
-      std::uint64_t z = seed;
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      s = z ^ (z >> 31);
-    }
+    detail::SplitMix64 seeder(seed);
+    for (auto& s : state_) s = seeder.next();
   }
   std::uint64_t next() {
     const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
