@@ -3,6 +3,8 @@
 
 #include "featurelines/errors.h"
 
+#include "internal/parallel.h"
+
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -16,7 +18,7 @@ std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLi
   if (one_rings.size() != n) throw InvalidInput("point_spacing: one 1-ring per point is needed");
   std::vector<double> spacing(n, 0.0);
   const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > 100000)
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t j = 0; j < count; ++j) {
     const std::size_t i = std::size_t(j);
     const IndexRange ring = one_rings[i];
