@@ -3,6 +3,7 @@
 
 #include "featurelines/errors.h"
 
+#include "internal/geometry.h"
 #include "internal/local_pca.h"
 #include "internal/spatial_order.h"
 
@@ -18,7 +19,7 @@ namespace {
 
 constexpr Index kNone = ~Index(0);
 constexpr Index kFar = kNone - 1;  // seen, beyond the outer radius
-constexpr double kDegrees = 180.0 / M_PI;
+constexpr double kDegrees = 180.0 / detail::kPi;
 
 // A least-squares plane: sums relative to an origin near the points (no cancellation).
 struct PlaneSums {

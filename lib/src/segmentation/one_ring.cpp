@@ -9,10 +9,13 @@
 #include "featurelines/errors.h"
 #include "featurelines/segmentation.h"
 
+#include "internal/block_gather.h"
+#include "internal/geometry.h"
 #include "internal/index_checks.h"
 #include "internal/large_buffers.h"
 #include "internal/local_pca.h"
-#include "internal/spatial_order.h"
+#include "internal/parallel.h"
+#include "segmentation/ranked.h"
 
 #include <omp.h>
 
@@ -51,7 +54,7 @@ constexpr double kOnLineFraction = 1e-9;
 constexpr double kBorderCentroidFraction = 0.25;
 /// ... and they leave an angular gap wider than this (radians, 110 degrees: inside a
 /// uniformly sampled region of 15 neighbours the widest gap is about 80 degrees).
-constexpr double kBorderGap = 110.0 * 3.14159265358979323846 / 180.0;
+constexpr double kBorderGap = detail::radians(110.0);
 
 struct CellVertex {
   double x, y;
@@ -207,7 +210,7 @@ void one_ring_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors,
       for (std::size_t j = 0; j < k; ++j)
         if (s.usable[j]) s.angle.push_back(std::atan2(s.v[j], s.u[j]));
       std::sort(s.angle.begin(), s.angle.end());
-      constexpr double kTwoPi = 2 * 3.14159265358979323846;
+      constexpr double kTwoPi = 2 * detail::kPi;
       double gap = s.angle.front() + kTwoPi - s.angle.back(), gap_from = s.angle.back();
       for (std::size_t j = 1; j < s.angle.size(); ++j)
         if (s.angle[j] - s.angle[j - 1] > gap) {
@@ -256,32 +259,22 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
         throw InvalidInput("a neighbour list refers to point " + std::to_string(q) +
                            " of a cloud of " + std::to_string(n) + " points");
 
-  // The points are cut into blocks of consecutive indices; a thread takes one block at a
-  // time (dynamic: their costs differ) and appends its lists to the block's own buffer; the
-  // buffers are then copied out in block order. So the result is the same for any thread
-  // count and schedule, and no n x k scratch array is needed.
-  constexpr std::size_t kBlock = detail::kPointBlock;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<Index>> block_items(blocks);
+  // Each block of points appends its lists to its own buffer (internal/block_gather.h); the
+  // buffers are then copied out in block order: the same result for any thread count and
+  // schedule, and no n x k scratch array is needed.
   std::vector<Index> counts = detail::large_vector<Index>(n);
   if (on_hull) on_hull->assign(n, 0);
-#pragma omp parallel if (n > std::size_t(detail::parallel_minimum()))
-  {
-    Scratch scratch(k_max);
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
-      const std::size_t first = std::size_t(b) * kBlock;
-      const std::size_t last = std::min(n, first + kBlock);
-      std::vector<Index>& items = block_items[std::size_t(b)];
-      items.reserve((last - first) * 7);  // a planar Delaunay vertex has 6 neighbours on average
-      for (std::size_t i = first; i < last; ++i) {
-        one_ring_of(points, Index(i), k_neighbors[i], rank, scratch);
-        items.insert(items.end(), scratch.ring.begin(), scratch.ring.end());
-        counts[i] = Index(scratch.ring.size());
-        if (on_hull) (*on_hull)[i] = scratch.on_hull ? 1 : 0;
-      }
-    }
-  }
+  std::vector<std::vector<Index>> block_items = detail::gather_per_block<Index>(
+      n, [k_max] { return Scratch(k_max); },
+      [&](std::size_t first, std::size_t last, std::vector<Index>& items, Scratch& scratch) {
+        items.reserve((last - first) * 7);  // a planar Delaunay vertex has 6 neighbours on average
+        for (std::size_t i = first; i < last; ++i) {
+          one_ring_of(points, Index(i), k_neighbors[i], rank, scratch);
+          items.insert(items.end(), scratch.ring.begin(), scratch.ring.end());
+          counts[i] = Index(scratch.ring.size());
+          if (on_hull) (*on_hull)[i] = scratch.on_hull ? 1 : 0;
+        }
+      });
 
   IndexLists rings;
   detail::reserve_large(rings.offsets, n + 1);
@@ -291,10 +284,10 @@ IndexLists detail::one_ring_neighborhoods_ranked(const std::vector<Vec3>& points
   detail::reserve_large(rings.items, rings.offsets[n]);
   rings.items.resize(rings.offsets[n]);
 #pragma omp parallel for schedule(static) if (n > std::size_t(detail::parallel_minimum()))
-  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+  for (std::int64_t b = 0; b < std::int64_t(block_items.size()); ++b) {
     std::vector<Index>& items = block_items[std::size_t(b)];
     std::copy(items.begin(), items.end(),
-              rings.items.begin() + rings.offsets[std::size_t(b) * kBlock]);
+              rings.items.begin() + rings.offsets[std::size_t(b) * detail::kPointBlock]);
     std::vector<Index>().swap(items);  // release each block as soon as it is copied
   }
   return rings;
