@@ -26,6 +26,23 @@ inline FeatureGraph make_graph(std::size_t slots, const std::vector<Edge>& edges
   return g;
 }
 
+/// The same with one slot per position.
+inline FeatureGraph make_graph(const std::vector<Vec3>& positions, const std::vector<Edge>& edges,
+                               std::initializer_list<Index> isolated = {}) {
+  FeatureGraph g(positions);
+  for (const Edge& e : edges) g.add_edge(e.first, e.second);
+  for (Index v : isolated) g.add_vertex(v);
+  return g;
+}
+
+/// `graph` with its slots at `positions` (one per slot), vertices and edges unchanged.
+inline FeatureGraph placed(const FeatureGraph& graph, const std::vector<Vec3>& positions) {
+  FeatureGraph g(positions);
+  for (Index v : graph.vertices()) g.add_vertex(v);
+  for (const Edge& e : graph.edges()) g.add_edge(e.first, e.second);
+  return g;
+}
+
 /// Edges of a path through the listed vertices.
 inline std::vector<Edge> path(std::initializer_list<Index> vertices) {
   std::vector<Edge> result;

@@ -23,56 +23,50 @@ TEST_CASE("empty space: a long edge across the gap goes, a long edge over the po
   const std::vector<Vec3> points = two_rows();
   const std::vector<double> point_spacing(points.size(), 0.1);
   // Segments 0..3 at x = 0, 1, 3, 4 (local spacing 0.1 each), a corner slot 4 at x = 0.1.
-  FeatureGraph graph(4);
-  std::vector<Vec3> positions{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(3, 0, 0), Vec3(4, 0, 0)};
+  FeatureGraph graph({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(3, 0, 0), Vec3(4, 0, 0)});
   const std::vector<double> segment_spacing{0.1, 0.1, 0.1, 0.1};
   graph.add_edge(0, 1);  // 1 long over the first row: 20 local spacings (half the 1-ring's)
   graph.add_edge(1, 2);  // 2 long across the gap
   graph.add_edge(2, 3);  // over the second row
-  const Index corner = graph.add_slot();
-  positions.push_back(Vec3(0.1f, 0, 0));
+  const Index corner = graph.add_slot(Vec3(0.1f, 0, 0));
   graph.add_edge(0, corner);  // short: kept as it is
 
   LongEdgeParameters cut_only;
   FeatureGraph cut = graph;
-  std::vector<Vec3> cut_positions = positions;
-  CHECK(cut_edges_across_empty_space(cut, cut_positions, points, point_spacing, segment_spacing,
-                                     cut_only) == 1);
+  CHECK(cut_edges_across_empty_space(cut, points, point_spacing, segment_spacing, cut_only) ==
+        1);
   CHECK(cut.has_edge(0, 1));
   CHECK_FALSE(cut.has_edge(1, 2));
   CHECK(cut.has_edge(2, 3));
   CHECK(cut.has_edge(0, corner));
-  CHECK(cut_positions.size() == positions.size());
+  CHECK(cut.positions() == graph.positions());
 
   LongEdgeParameters split = cut_only;
   split.split_sampled = true;
-  CHECK(cut_edges_across_empty_space(graph, positions, points, point_spacing, segment_spacing,
-                                     split) == 1);
+  CHECK(cut_edges_across_empty_space(graph, points, point_spacing, segment_spacing, split) == 1);
   CHECK_FALSE(graph.has_edge(1, 2));
   CHECK_FALSE(graph.has_edge(0, 1));
   // Pieces of at most 4 x 0.05 = 0.2: five per row, four new vertices each, on the row.
   CHECK(graph.vertex_count() == 5 + 8);
   CHECK(graph.edge_count() == 5 + 5 + 1);
   for (const Edge& e : graph.edges()) {
-    CHECK((positions[e.first] - positions[e.second]).norm() <= 0.2f + 1e-5f);
-    CHECK(positions[e.first][1] == 0.0f);
+    CHECK((graph.position(e.first) - graph.position(e.second)).norm() <= 0.2f + 1e-5f);
+    CHECK(graph.position(e.first)[1] == 0.0f);
   }
   // Beyond remove_beyond 1-ring spacings of the coarser end an edge goes even over the
   // points: 0-1 and 2-3 are 10 spacings long.
   FeatureGraph beyond = cut;
-  std::vector<Vec3> beyond_positions = cut_positions;
   LongEdgeParameters strict = split;
   strict.remove_beyond = 5;
-  CHECK(cut_edges_across_empty_space(beyond, beyond_positions, points, point_spacing,
-                                     segment_spacing, strict) == 2);
+  CHECK(cut_edges_across_empty_space(beyond, points, point_spacing, segment_spacing, strict) ==
+        2);
   CHECK(beyond.edge_count() == 1);
   CHECK(beyond.has_edge(0, corner));
   // Factor 0 keeps every edge.
   LongEdgeParameters off;
   off.factor = 0;
   FeatureGraph kept = cut;
-  CHECK(cut_edges_across_empty_space(kept, cut_positions, points, point_spacing,
-                                     segment_spacing, off) == 0);
+  CHECK(cut_edges_across_empty_space(kept, points, point_spacing, segment_spacing, off) == 0);
   CHECK(kept.edge_count() == cut.edge_count());
 }
 

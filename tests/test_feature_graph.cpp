@@ -45,6 +45,23 @@ TEST_CASE("feature graph: edges, vertices and counts") {
   }
 }
 
+TEST_CASE("feature graph: every slot has its position") {
+  FeatureGraph g({Vec3(1, 0, 0), Vec3(2, 0, 0)});
+  CHECK(g.slot_count() == 2);
+  CHECK(g.vertex_count() == 0);
+  CHECK(g.position(1) == Vec3(2, 0, 0));
+  const Index v = g.add_slot(Vec3(0, 3, 0));
+  CHECK(v == 2);
+  CHECK(g.has_vertex(v));
+  g.set_position(0, Vec3(0, 0, 4));
+  CHECK(g.positions() == std::vector<Vec3>{Vec3(0, 0, 4), Vec3(2, 0, 0), Vec3(0, 3, 0)});
+  // Removing a vertex keeps its slot's position.
+  g.add_edge(0, 2);
+  g.remove_vertex(0);
+  CHECK(g.position(0) == Vec3(0, 0, 4));
+  CHECK(FeatureGraph(2).positions() == std::vector<Vec3>(2, Vec3(0, 0, 0)));
+}
+
 TEST_CASE("feature graph: bad indices and loops are program errors") {
   FeatureGraph g(3);
   // std::logic_error, not InvalidInput (whose message is meant for the user).
@@ -62,6 +79,7 @@ TEST_CASE("feature graph: bad indices and loops are program errors") {
   CHECK(program_error([&] { g.add_edge(0, 7); }));
   CHECK(program_error([&] { g.add_edge(2, 2); }));
   CHECK(program_error([&] { g.remove_vertex(9); }));
+  CHECK(program_error([&] { g.set_position(3, Vec3(0, 0, 0)); }));
   CHECK(g.edge_count() == 0);
   CHECK(g.vertex_count() == 0);
 }

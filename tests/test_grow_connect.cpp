@@ -19,6 +19,7 @@ using fixtures::make_graph;
 using fixtures::make_segment_graph;
 using fixtures::path;
 using fixtures::path_range;
+using fixtures::placed;
 
 namespace {
 
@@ -37,22 +38,22 @@ TEST_CASE("wrong endings: a short tail folding back goes (figure 13)") {
   const auto line = path_range(0, 6);
   const FeatureGraph g = make_graph(9, concat(line, path({6, 7, 8})));
   SECTION("eps = 45 degrees, eta = 143 degrees: removed, vertices kept") {
-    const FeatureGraph r = remove_wrong_endings(g, line_with_tail({5, 1, 0}, {4, 1.5f, 0}), 5);
+    const FeatureGraph r = remove_wrong_endings(placed(g, line_with_tail({5, 1, 0}, {4, 1.5f, 0})), 5);
     CHECK(r.edges() == line);
     CHECK(r.vertex_count() == 9);
     CHECK(r.degree(7) == 0);
     CHECK(r.degree(8) == 0);
   }
   SECTION("a right-angled corner (eps = 90 degrees) stays") {
-    const FeatureGraph r = remove_wrong_endings(g, line_with_tail({6, 1, 0}, {6, 2, 0}), 5);
+    const FeatureGraph r = remove_wrong_endings(placed(g, line_with_tail({6, 1, 0}, {6, 2, 0})), 5);
     CHECK(r.edges() == g.edges());
   }
   SECTION("a tail that starts back but heads forward (eta < 90 degrees) stays") {
-    const FeatureGraph r = remove_wrong_endings(g, line_with_tail({5.5f, 1, 0}, {7, 2, 0}), 5);
+    const FeatureGraph r = remove_wrong_endings(placed(g, line_with_tail({5.5f, 1, 0}, {7, 2, 0})), 5);
     CHECK(r.edges() == g.edges());
   }
   SECTION("a straight line stays") {
-    const FeatureGraph r = remove_wrong_endings(g, line_with_tail({7, 0, 0}, {8, 0, 0}), 5);
+    const FeatureGraph r = remove_wrong_endings(placed(g, line_with_tail({7, 0, 0}, {8, 0, 0})), 5);
     CHECK(r.edges() == g.edges());
   }
 }
@@ -63,35 +64,34 @@ TEST_CASE("wrong endings: a tail of LONG_BRANCH edges is not short") {
   for (int i = 0; i <= 6; ++i) pos.push_back(Vec3(float(i), 0, 0));
   for (int i = 5; i >= 1; --i) pos.push_back(Vec3(float(i), 1, 0));
   const FeatureGraph g = make_graph(12, concat(path_range(0, 6), path_range(6, 11)));
-  CHECK(remove_wrong_endings(g, pos, 5).edges() == g.edges());
+  CHECK(remove_wrong_endings(placed(g, pos), 5).edges() == g.edges());
   // With LONG_BRANCH 6 the same tail is short.
-  CHECK(remove_wrong_endings(g, pos, 6).edges() == path_range(0, 6));
+  CHECK(remove_wrong_endings(placed(g, pos), 6).edges() == path_range(0, 6));
 }
 
 TEST_CASE("wrong endings: two depth-1 edges at a sharp angle lose the longer one") {
   std::vector<Vec3> pos = {{0, 0, 0}, {1, 0, 0}, {2, 2, 0}};
   const FeatureGraph g = make_graph(3, path({1, 0, 2}));
-  CHECK(remove_wrong_endings(g, pos, 5).edges() == std::vector<Edge>{{0, 1}});
+  CHECK(remove_wrong_endings(placed(g, pos), 5).edges() == std::vector<Edge>{{0, 1}});
   SECTION("equal lengths: the edge to the larger index goes") {
     pos[1] = Vec3(5, 0, 0);  // both at distance exactly 5, 53 degrees apart
     pos[2] = Vec3(3, 4, 0);
-    CHECK(remove_wrong_endings(g, pos, 5).edges() == std::vector<Edge>{{0, 1}});
+    CHECK(remove_wrong_endings(placed(g, pos), 5).edges() == std::vector<Edge>{{0, 1}});
   }
   SECTION("a right angle is not sharp") {
     pos[2] = Vec3(0, 2, 0);
-    CHECK(remove_wrong_endings(g, pos, 5).edges() == g.edges());
+    CHECK(remove_wrong_endings(placed(g, pos), 5).edges() == g.edges());
   }
   SECTION("two equal chains at a sharp angle: neither is the tail") {
     const std::vector<Vec3> v = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 0.5f, 0}, {2, 1, 0}};
     const FeatureGraph h = make_graph(5, path({2, 1, 0, 3, 4}));
-    CHECK(remove_wrong_endings(h, v, 5).edges() == h.edges());
+    CHECK(remove_wrong_endings(placed(h, v), 5).edges() == h.edges());
   }
 }
 
 TEST_CASE("wrong endings: bad input throws") {
   const FeatureGraph g = make_graph(3, path({0, 1, 2}));
-  CHECK_THROWS_AS(remove_wrong_endings(g, std::vector<Vec3>(2), 5), std::logic_error);
-  CHECK_THROWS_AS(remove_wrong_endings(g, std::vector<Vec3>(3), 0), InvalidInput);
+  CHECK_THROWS_AS(remove_wrong_endings(g, 0), InvalidInput);
 }
 
 namespace {
@@ -288,7 +288,7 @@ TEST_CASE("grow and connect: on a random G_all every new edge meets a case, and 
   const SegmentGraph g = make_segment_graph(pos, large, edges);
   const IndexLists ln = find_large_neighbors(g, 1);
   const FeatureGraph before =
-      remove_wrong_endings(prune_short_branches(pruned_minimum_spanning_tree(g), 5), pos, 5);
+      remove_wrong_endings(prune_short_branches(pruned_minimum_spanning_tree(g), 5), 5);
   const FeatureGraph after = grow_and_connect(before, g, ln);
   CHECK(grow_and_connect(before, g, ln).edges() == after.edges());
 

@@ -68,23 +68,22 @@ TEST_CASE("close gaps: two collinear chains facing each other") {
     positions.assign(8, Vec3(0, 0, 0));
     put_line(positions, 0, 4, P(0, 0), P(1, 0));
     put_line(positions, 4, 4, P(3 + gap, 0), P(1, 0));
-    return make_graph(8, concat(path_range(0, 3), path_range(4, 7)));
+    return make_graph(positions, concat(path_range(0, 3), path_range(4, 7)));
   };
   SECTION("a gap shorter than max_gap is joined directly") {
     std::vector<Vec3> positions;
     const FeatureGraph g = make(1.5, positions);
-    const std::vector<Vec3> before = positions;
-    const FeatureGraph r = close_gaps(g, positions, parameters);
+    const FeatureGraph r = close_gaps(g, parameters);
     CHECK(r.edges() == sorted(concat(g.edges(), path({3, 4}))));
     CHECK(r.slot_count() == 8);
-    CHECK(same_bits(positions, before));  // no new vertex, nothing moved
+    CHECK(same_bits(r.positions(), positions));  // no new vertex, nothing moved
   }
   SECTION("a gap longer than max_gap stays open") {
     std::vector<Vec3> positions;
     const FeatureGraph g = make(2.5, positions);
-    const FeatureGraph r = close_gaps(g, positions, parameters);
+    const FeatureGraph r = close_gaps(g, parameters);
     CHECK(r.edges() == g.edges());
-    CHECK(positions.size() == 8);
+    CHECK(r.slot_count() == 8);
   }
 }
 
@@ -94,13 +93,13 @@ TEST_CASE("close gaps: ends stopping short of a right-angle corner meet at a new
   std::vector<Vec3> positions(8);
   put_line(positions, 0, 4, P(-4, 0), P(1, 0));
   put_line(positions, 4, 4, P(0, 4), P(0, -1));
-  const FeatureGraph g = make_graph(8, concat(path_range(0, 3), path_range(4, 7)));
+  const FeatureGraph g = make_graph(positions, concat(path_range(0, 3), path_range(4, 7)));
   GapClosingParameters parameters;
   parameters.max_gap = 3.0;
-  const FeatureGraph r = close_gaps(g, positions, parameters);
-  REQUIRE(positions.size() == 9);
+  const FeatureGraph r = close_gaps(g, parameters);
   REQUIRE(r.slot_count() == 9);
-  CHECK(distance(positions[8], P(0, 0)) < 1e-5);
+  CHECK(distance(r.position(8), P(0, 0)) < 1e-5);
+  CHECK(same_bits(std::vector<Vec3>(r.positions().begin(), r.positions().end() - 1), positions));
   CHECK(r.edges() == sorted(concat(g.edges(), path({3, 8, 7}))));
   CHECK(r.degree(8) == 2);
 }
@@ -111,13 +110,13 @@ TEST_CASE("close gaps: an end whose ray hits the middle of a line joins it (T-ju
   std::vector<Vec3> positions(14);
   put_line(positions, 0, 11, P(-5, 0), P(1, 0));
   put_line(positions, 11, 3, P(0, 3.5), P(0, -1));
-  const FeatureGraph g = make_graph(14, concat(path_range(0, 10), path_range(11, 13)));
+  const FeatureGraph g = make_graph(positions, concat(path_range(0, 10), path_range(11, 13)));
   GapClosingParameters parameters;
   parameters.max_gap = 2.0;
-  const FeatureGraph r = close_gaps(g, positions, parameters);
+  const FeatureGraph r = close_gaps(g, parameters);
   CHECK(r.edges() == sorted(concat(g.edges(), path({5, 13}))));
   CHECK(r.degree(5) == 3);
-  CHECK(positions.size() == 14);
+  CHECK(r.slot_count() == 14);
 }
 
 TEST_CASE("close gaps: two chains side by side pointing away from each other stay apart") {
@@ -126,12 +125,12 @@ TEST_CASE("close gaps: two chains side by side pointing away from each other sta
   std::vector<Vec3> positions(8);
   put_line(positions, 0, 4, P(0, 0), P(1, 0));
   put_line(positions, 4, 4, P(1, 1), P(-1, 0));
-  const FeatureGraph g = make_graph(8, concat(path_range(0, 3), path_range(4, 7)));
+  const FeatureGraph g = make_graph(positions, concat(path_range(0, 3), path_range(4, 7)));
   GapClosingParameters parameters;
   parameters.max_gap = 2.0;
-  const FeatureGraph r = close_gaps(g, positions, parameters);
+  const FeatureGraph r = close_gaps(g, parameters);
   CHECK(r.edges() == g.edges());
-  CHECK(positions.size() == 8);
+  CHECK(r.slot_count() == 8);
 }
 
 TEST_CASE("close gaps: a chain's end is never joined to its own nearby vertices") {
@@ -143,24 +142,24 @@ TEST_CASE("close gaps: a chain's end is never joined to its own nearby vertices"
   parameters.max_gap = 3.0;
   parameters.direction_edges = 1;
   SECTION("one chain: unchanged") {
-    const FeatureGraph g = make_graph(5, path({0, 1, 2, 3, 4}));
-    const FeatureGraph r = close_gaps(g, positions, parameters);
+    const FeatureGraph g = make_graph(positions, path({0, 1, 2, 3, 4}));
+    const FeatureGraph r = close_gaps(g, parameters);
     CHECK(r.edges() == g.edges());
-    CHECK(positions.size() == 5);
+    CHECK(r.slot_count() == 5);
   }
   SECTION("control: the same positions as two chains are joined") {
-    const FeatureGraph g = make_graph(5, concat(path({0, 1, 2}), path({3, 4})));
-    const FeatureGraph r = close_gaps(g, positions, parameters);
+    const FeatureGraph g = make_graph(positions, concat(path({0, 1, 2}), path({3, 4})));
+    const FeatureGraph r = close_gaps(g, parameters);
     CHECK(r.edges() == sorted(concat(g.edges(), path({0, 4}))));
-    CHECK(positions.size() == 5);
+    CHECK(r.slot_count() == 5);
   }
 }
 
 namespace {
 
 /// All the close_gaps scenes above, side by side (each shifted far from the others).
-FeatureGraph close_gaps_scene(std::vector<Vec3>& positions) {
-  positions.assign(8 + 8 + 14, Vec3(0, 0, 0));
+FeatureGraph close_gaps_scene() {
+  std::vector<Vec3> positions(8 + 8 + 14, Vec3(0, 0, 0));
   put_line(positions, 0, 4, P(0, 0), P(1, 0));
   put_line(positions, 4, 4, P(4.5, 0), P(1, 0));
   put_line(positions, 8, 4, P(-4, 100), P(1, 0));
@@ -170,48 +169,38 @@ FeatureGraph close_gaps_scene(std::vector<Vec3>& positions) {
   std::vector<Edge> edges = concat(path_range(0, 3), path_range(4, 7));
   edges = concat(edges, concat(path_range(8, 11), path_range(12, 15)));
   edges = concat(edges, concat(path_range(16, 26), path_range(27, 29)));
-  return make_graph(positions.size(), edges);
+  return make_graph(positions, edges);
 }
 
 }  // namespace
 
 TEST_CASE("close gaps: max_gap 0 leaves the graph unchanged") {
-  std::vector<Vec3> positions;
-  const FeatureGraph g = close_gaps_scene(positions);
-  const std::vector<Vec3> before = positions;
-  const FeatureGraph r = close_gaps(g, positions, GapClosingParameters{});
+  const FeatureGraph g = close_gaps_scene();
+  const FeatureGraph r = close_gaps(g, GapClosingParameters{});
   CHECK(r.edges() == g.edges());
   CHECK(r.slot_count() == g.slot_count());
-  CHECK(same_bits(positions, before));
+  CHECK(same_bits(r.positions(), g.positions()));
 }
 
 TEST_CASE("close gaps: bad input throws InvalidInput") {
-  std::vector<Vec3> positions;
-  const FeatureGraph g = close_gaps_scene(positions);
+  const FeatureGraph g = close_gaps_scene();
   GapClosingParameters parameters;
-  parameters.max_gap = 2.0;
-  std::vector<Vec3> short_positions(positions.begin(), positions.end() - 1);
-  CHECK_THROWS_AS(close_gaps(g, short_positions, parameters), std::logic_error);
-  std::vector<Vec3> long_positions = positions;
-  long_positions.push_back(P(0, 0));
-  CHECK_THROWS_AS(close_gaps(g, long_positions, parameters), std::logic_error);
   parameters.max_gap = -1;
-  CHECK_THROWS_AS(close_gaps(g, positions, parameters), InvalidInput);
+  CHECK_THROWS_AS(close_gaps(g, parameters), InvalidInput);
   parameters.max_gap = 2.0;
   parameters.direction_edges = 0;
-  CHECK_THROWS_AS(close_gaps(g, positions, parameters), InvalidInput);
+  CHECK_THROWS_AS(close_gaps(g, parameters), InvalidInput);
 }
 
 TEST_CASE("close gaps: deterministic") {
   GapClosingParameters parameters;
   parameters.max_gap = 3.0;
-  std::vector<Vec3> a, b;
-  const FeatureGraph ga = close_gaps(close_gaps_scene(a), a, parameters);
-  const FeatureGraph gb = close_gaps(close_gaps_scene(b), b, parameters);
+  const FeatureGraph ga = close_gaps(close_gaps_scene(), parameters);
+  const FeatureGraph gb = close_gaps(close_gaps_scene(), parameters);
   CHECK(ga.edges() == gb.edges());
-  CHECK(same_bits(a, b));
+  CHECK(same_bits(ga.positions(), gb.positions()));
   // The three scenes were all closed: one direct edge, one corner, one T-junction.
-  CHECK(a.size() == 31);
+  CHECK(ga.slot_count() == 31);
   CHECK(ga.edge_count() == 6 + 6 + 12 + 1 + 2 + 1);
 }
 
@@ -221,11 +210,11 @@ TEST_CASE("close gaps: deterministic") {
 TEST_CASE("median edge length: of a small graph") {
   // Edges of lengths 1, 2, 3 (and a removed vertex with a long edge that no longer counts).
   std::vector<Vec3> positions = {P(0, 0), P(1, 0), P(3, 0), P(3, 3), P(100, 0)};
-  FeatureGraph g = make_graph(5, concat(path({0, 1, 2, 3}), path({3, 4})));
-  CHECK(median_edge_length(g, positions) == Approx(3.0));  // lengths 1, 2, 3, 97
+  FeatureGraph g = make_graph(positions, concat(path({0, 1, 2, 3}), path({3, 4})));
+  CHECK(median_edge_length(g) == Approx(3.0));  // lengths 1, 2, 3, 97
   g.remove_vertex(4);
-  CHECK(median_edge_length(g, positions) == Approx(2.0));
-  CHECK(median_edge_length(FeatureGraph(3), positions) == 0.0);
+  CHECK(median_edge_length(g) == Approx(2.0));
+  CHECK(median_edge_length(FeatureGraph(positions)) == 0.0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -236,9 +225,9 @@ TEST_CASE("merge close vertices: two parallel chains along one crease become one
   std::vector<Vec3> positions(10);
   put_line(positions, 0, 5, P(0, 0), P(1, 0));
   put_line(positions, 5, 5, P(0, 0.1), P(1, 0));
-  const FeatureGraph g = make_graph(10, concat(path_range(0, 4), path_range(5, 9)));
+  const FeatureGraph g = make_graph(positions, concat(path_range(0, 4), path_range(5, 9)));
   SECTION("radius 0.3: one chain at the means") {
-    const FeatureGraph r = merge_close_vertices(g, positions, 0.3);
+    const FeatureGraph r = merge_close_vertices(g, 0.3);
     CHECK(r.vertex_count() == 5);
     CHECK(r.edge_count() == 4);
     CHECK(r.edges() == sorted(path_range(0, 4)));
@@ -246,19 +235,14 @@ TEST_CASE("merge close vertices: two parallel chains along one crease become one
       INFO("vertex " << i);
       CHECK(r.has_vertex(i));
       CHECK_FALSE(r.has_vertex(i + 5));
-      CHECK(distance(positions[i], P(i, 0.05)) < 1e-6);
+      CHECK(distance(r.position(i), P(i, 0.05)) < 1e-6);
     }
   }
   SECTION("radius 0 leaves it unchanged") {
-    const std::vector<Vec3> before = positions;
-    const FeatureGraph r = merge_close_vertices(g, positions, 0.0);
+    const FeatureGraph r = merge_close_vertices(g, 0.0);
     CHECK(r.edges() == g.edges());
     CHECK(r.vertex_count() == 10);
-    CHECK(same_bits(positions, before));
-  }
-  SECTION("positions size mismatch throws") {
-    positions.pop_back();
-    CHECK_THROWS_AS(merge_close_vertices(g, positions, 0.3), std::logic_error);
+    CHECK(same_bits(r.positions(), positions));
   }
 }
 
@@ -266,8 +250,8 @@ TEST_CASE("merge close vertices: clusters never chain along a line") {
   // 11 vertices every 0.2: a chained merge would collapse them all into one.
   std::vector<Vec3> positions(11);
   put_line(positions, 0, 11, P(0, 0), P(0.2, 0));
-  const FeatureGraph g = make_graph(11, path_range(0, 10));
-  const FeatureGraph r = merge_close_vertices(g, positions, 0.3);
+  const FeatureGraph g = make_graph(positions, path_range(0, 10));
+  const FeatureGraph r = merge_close_vertices(g, 0.3);
   CHECK(r.vertex_count() >= 6);
   CHECK(is_tree(r));
   for (Index v : r.vertices()) CHECK(r.degree(v) <= 2);  // still a chain
@@ -278,15 +262,12 @@ TEST_CASE("merge close vertices: clusters never chain along a line") {
 
 TEST_CASE("break short cycles: a triangle loses its longest edge") {
   const std::vector<Vec3> positions = {P(0, 0), P(1, 0), P(0, 2)};
-  const FeatureGraph g = make_graph(3, path({0, 1, 2, 0}));
-  const FeatureGraph r = break_short_cycles(g, positions, 12);
+  const FeatureGraph g = make_graph(positions, path({0, 1, 2, 0}));
+  const FeatureGraph r = break_short_cycles(g, 12);
   CHECK(r.edges() == sorted(path({1, 0, 2})));  // (1, 2) of length sqrt 5 went
   CHECK(r.vertex_count() == 3);
   SECTION("max_cycle_edges below 3 leaves it") {
-    CHECK(break_short_cycles(g, positions, 2).edges() == g.edges());
-  }
-  SECTION("positions size mismatch throws") {
-    CHECK_THROWS_AS(break_short_cycles(g, {P(0, 0)}, 12), std::logic_error);
+    CHECK(break_short_cycles(g, 2).edges() == g.edges());
   }
 }
 
@@ -296,22 +277,23 @@ TEST_CASE("break short cycles: thin long cycles break but round and long ones st
     put_line(positions, 0, 5, P(0, 0), P(1, 0));
     put_line(positions, 5, 5, P(0, 0.01), P(1, 0));
     const auto chains = concat(path_range(0, 4), path_range(5, 9));
-    const FeatureGraph g = make_graph(10, concat(chains, concat(path({0, 5}), path({4, 9}))));
+    const FeatureGraph g =
+        make_graph(positions, concat(chains, concat(path({0, 5}), path({4, 9}))));
     REQUIRE(g.edge_count() == 10);
-    const FeatureGraph r = break_short_cycles(g, positions, 12);
+    const FeatureGraph r = break_short_cycles(g, 12);
     CHECK(r.edge_count() == 9);
     CHECK(is_tree(r));
     SECTION("longer than max_cycle_edges: stays") {
-      CHECK(break_short_cycles(g, positions, 9).edges() == g.edges());
-      CHECK(break_short_cycles(g, positions, 10).edge_count() == 9);
+      CHECK(break_short_cycles(g, 9).edges() == g.edges());
+      CHECK(break_short_cycles(g, 10).edge_count() == 9);
     }
   }
   SECTION("a regular 10-gon stays") {
     std::vector<Vec3> positions;
     for (int i = 0; i < 10; ++i)
       positions.push_back(P(std::cos(2 * M_PI * i / 10), std::sin(2 * M_PI * i / 10)));
-    const FeatureGraph g = make_graph(10, concat(path_range(0, 9), path({9, 0})));
-    CHECK(break_short_cycles(g, positions, 12).edges() == g.edges());
+    const FeatureGraph g = make_graph(positions, concat(path_range(0, 9), path({9, 0})));
+    CHECK(break_short_cycles(g, 12).edges() == g.edges());
   }
 }
 
@@ -326,18 +308,15 @@ TEST_CASE("spikes at junctions: a chain that reaches the corner over another cre
                                        P(0, 0, 1), P(0, 0, 2), P(0.8, 0)};
   std::vector<Edge> edges = concat(path({0, 1, 2}), concat(path({3, 4}), path({0, 5, 6})));
   edges = concat(edges, path({4, 7, 0}));
-  const FeatureGraph g = make_graph(8, edges);
+  const FeatureGraph g = make_graph(positions, edges);
   REQUIRE(g.degree(0) == 3);
-  const FeatureGraph r = remove_spikes_at_junctions(g, positions, 60);
+  const FeatureGraph r = remove_spikes_at_junctions(g, 60);
   CHECK_FALSE(r.has_vertex(7));
   CHECK(r.has_edge(4, 0));  // the y chain ends at the corner now
   CHECK(r.degree(0) == 3);
   CHECK(r.edge_count() == g.edge_count() - 1);
   SECTION("a wide angle is a line going on: kept") {
-    CHECK(remove_spikes_at_junctions(g, positions, 40).edges() == g.edges());
-  }
-  SECTION("positions size mismatch throws") {
-    CHECK_THROWS_AS(remove_spikes_at_junctions(g, {P(0, 0)}, 60), std::logic_error);
+    CHECK(remove_spikes_at_junctions(g, 40).edges() == g.edges());
   }
 }
 
@@ -350,8 +329,8 @@ TEST_CASE("spikes at junctions: a fold two edges from the junction goes, and the
                                        P(0, 0.5),    P(0.4, 0),  P(0.8, 0)};
   std::vector<Edge> edges = concat(path({0, 1, 2}), path({0, 3, 4}));
   edges = concat(edges, path({5, 6, 8, 7, 0}));
-  const FeatureGraph g = make_graph(9, edges);
-  const FeatureGraph r = remove_spikes_at_junctions(g, positions, 60);
+  const FeatureGraph g = make_graph(positions, edges);
+  const FeatureGraph r = remove_spikes_at_junctions(g, 60);
   CHECK_FALSE(r.has_vertex(8));
   CHECK_FALSE(r.has_vertex(7));
   CHECK(r.has_edge(6, 0));
@@ -363,14 +342,14 @@ TEST_CASE("spikes at junctions: a sharp corner of two creases alone stays") {
   const double a = 30 * M_PI / 180;
   const std::vector<Vec3> positions = {P(2, 0), P(1, 0), P(0, 0), P(std::cos(a), std::sin(a)),
                                        P(2 * std::cos(a), 2 * std::sin(a))};
-  const FeatureGraph g = make_graph(5, path({0, 1, 2, 3, 4}));
-  CHECK(remove_spikes_at_junctions(g, positions, 60).edges() == g.edges());
+  const FeatureGraph g = make_graph(positions, path({0, 1, 2, 3, 4}));
+  CHECK(remove_spikes_at_junctions(g, 60).edges() == g.edges());
   SECTION("the same corner next to a junction of two other chains stays too: the angle is at "
           "the junction, not at a degree-2 vertex") {
     std::vector<Vec3> more = positions;
     more.push_back(P(0, -1));
-    const FeatureGraph h = make_graph(6, concat(path({0, 1, 2, 3, 4}), path({2, 5})));
-    CHECK(remove_spikes_at_junctions(h, more, 60).edges() == h.edges());
+    const FeatureGraph h = make_graph(more, concat(path({0, 1, 2, 3, 4}), path({2, 5})));
+    CHECK(remove_spikes_at_junctions(h, 60).edges() == h.edges());
   }
 }
 
@@ -383,23 +362,20 @@ TEST_CASE("slide junctions: a chain attached short of the corner slides into it"
   const std::vector<Vec3> positions = {P(0, 0),    P(1, 0), P(2, 0),  P(0, 0, 1),
                                        P(0, 0, 2), P(0, 2), P(0, 0.9)};
   const FeatureGraph g =
-      make_graph(7, concat(concat(path({0, 1, 2}), path({0, 3, 4})), path({5, 6, 1})));
-  const FeatureGraph r = slide_junctions_to_corners(g, positions);
+      make_graph(positions, concat(concat(path({0, 1, 2}), path({0, 3, 4})), path({5, 6, 1})));
+  const FeatureGraph r = slide_junctions_to_corners(g);
   CHECK(r.has_edge(6, 0));
   CHECK_FALSE(r.has_edge(6, 1));
   CHECK(r.degree(0) == 3);  // the junction is the corner now
   CHECK(r.degree(1) == 2);  // and the x chain runs straight through 1
   CHECK(r.edge_count() == g.edge_count());
-  SECTION("positions size mismatch throws") {
-    CHECK_THROWS_AS(slide_junctions_to_corners(g, {P(0, 0)}), std::logic_error);
-  }
 }
 
 TEST_CASE("slide junctions: a perpendicular T and a chain through the corner stay") {
   // A stem 3-4 meets the line 0-1-2 at 1 square on: nearer to 1 than to 0 or 2.
   const std::vector<Vec3> positions = {P(-1, 0), P(0, 0), P(1, 0), P(0, 2), P(0, 1)};
-  const FeatureGraph g = make_graph(5, concat(path({0, 1, 2}), path({3, 4, 1})));
-  CHECK(slide_junctions_to_corners(g, positions).edges() == g.edges());
+  const FeatureGraph g = make_graph(positions, concat(path({0, 1, 2}), path({3, 4, 1})));
+  CHECK(slide_junctions_to_corners(g).edges() == g.edges());
 }
 
 // ---------------------------------------------------------------------------------------
@@ -453,41 +429,32 @@ TEST_CASE("refine vertices: a vertex off a right-angle crease moves onto it") {
   REQUIRE_FALSE(s.g_all.is_large[s.crease_segment(5)]);
   const Index v = s.crease_segment(5), w = s.crease_segment(4);
   const Index corner = Index(s.g_all.vertex_count());  // a slot after the segments
-  FeatureGraph graph(s.g_all.vertex_count() + 1);
-  graph.add_edge(v, w);
-  graph.add_edge(v, corner);
-  graph.add_edge(0, corner);  // a large segment's vertex: never moved
   std::vector<Vec3> positions = s.g_all.representative_point;
   positions[v] = P(0.5, 5.2, 0.6);  // 0.78 off the crease
   positions[w] = P(0.8, 4.0, 0.0);  // 0.8 off, on the floor
   positions.push_back(P(0.7, 4.5, 0.7));
-  const Vec3 large_before = positions[0];
+  const FeatureGraph start = make_graph(positions, {{v, w}, {v, corner}, {0, corner}});
+  // (0, corner): a large segment's vertex, never moved.
+  FeatureGraph graph = start;
   RefinementParameters parameters;
   parameters.min_crease_angle_degrees = 21.0;
-  refine_vertices(graph, s.points, s.step1, s.g_all, parameters, positions);
+  refine_vertices(graph, s.points, s.step1, s.g_all, parameters);
   CHECK(graph.has_vertex(v));
   CHECK(graph.has_vertex(w));
   CHECK(graph.edge_count() == 3);
-  INFO("v at " << positions[v] << ", w at " << positions[w]);
-  CHECK(std::abs(positions[v][0]) < 1e-3);
-  CHECK(std::abs(positions[v][2]) < 1e-3);
-  CHECK(positions[v][1] == Approx(5.2).margin(1e-3));
-  CHECK(distance(positions[w], P(0, 4, 0)) < 1e-3);
+  INFO("v at " << graph.position(v) << ", w at " << graph.position(w));
+  CHECK(std::abs(graph.position(v)[0]) < 1e-3);
+  CHECK(std::abs(graph.position(v)[2]) < 1e-3);
+  CHECK(graph.position(v)[1] == Approx(5.2).margin(1e-3));
+  CHECK(distance(graph.position(w), P(0, 4, 0)) < 1e-3);
   SECTION("corner slots and large segments stay where they are") {
-    CHECK(positions[corner] == P(0.7, 4.5, 0.7));
-    CHECK(positions[0] == large_before);
+    CHECK(graph.position(corner) == P(0.7, 4.5, 0.7));
+    CHECK(graph.position(0) == positions[0]);
   }
   SECTION("deterministic") {
-    FeatureGraph again(s.g_all.vertex_count() + 1);
-    again.add_edge(v, w);
-    again.add_edge(v, corner);
-    again.add_edge(0, corner);
-    std::vector<Vec3> other = s.g_all.representative_point;
-    other[v] = P(0.5, 5.2, 0.6);
-    other[w] = P(0.8, 4.0, 0.0);
-    other.push_back(P(0.7, 4.5, 0.7));
-    refine_vertices(again, s.points, s.step1, s.g_all, parameters, other);
-    CHECK(same_bits(positions, other));
+    FeatureGraph again = start;
+    refine_vertices(again, s.points, s.step1, s.g_all, parameters);
+    CHECK(same_bits(graph.positions(), again.positions()));
   }
 }
 
@@ -496,24 +463,22 @@ TEST_CASE("refine vertices: a vertex on too shallow a crease is removed") {
   const TwoPlanes s = two_planes(11, 180.0 - 10.0);
   const Index v = s.crease_segment(5), w = s.crease_segment(6);
   const Index corner = Index(s.g_all.vertex_count());
-  FeatureGraph graph(s.g_all.vertex_count() + 1);
-  graph.add_edge(v, w);
-  graph.add_edge(w, corner);
   std::vector<Vec3> positions = s.g_all.representative_point;
   positions.push_back(P(0.3, 6.5, 0.1));
+  FeatureGraph graph = make_graph(positions, {{v, w}, {w, corner}});
   SECTION("min_crease_angle_degrees 21: both crease vertices go, the corner stays") {
     RefinementParameters parameters;
     parameters.min_crease_angle_degrees = 21.0;
-    refine_vertices(graph, s.points, s.step1, s.g_all, parameters, positions);
+    refine_vertices(graph, s.points, s.step1, s.g_all, parameters);
     CHECK_FALSE(graph.has_vertex(v));
     CHECK_FALSE(graph.has_vertex(w));
     CHECK(graph.has_vertex(corner));
-    CHECK(positions[corner] == P(0.3, 6.5, 0.1));
+    CHECK(graph.position(corner) == P(0.3, 6.5, 0.1));
   }
   SECTION("min_crease_angle_degrees 0 keeps every vertex") {
     RefinementParameters parameters;
     parameters.min_crease_angle_degrees = 0.0;
-    refine_vertices(graph, s.points, s.step1, s.g_all, parameters, positions);
+    refine_vertices(graph, s.points, s.step1, s.g_all, parameters);
     CHECK(graph.has_vertex(v));
     CHECK(graph.has_vertex(w));
     CHECK(graph.edge_count() == 2);
@@ -522,16 +487,10 @@ TEST_CASE("refine vertices: a vertex on too shallow a crease is removed") {
 
 TEST_CASE("refine vertices: bad input throws InvalidInput") {
   const TwoPlanes s = two_planes(6, 90.0);
-  FeatureGraph graph(s.g_all.vertex_count());
-  std::vector<Vec3> positions = s.g_all.representative_point;
+  FeatureGraph graph(s.g_all.representative_point);
   RefinementParameters parameters;
   parameters.rings = 0;
-  CHECK_THROWS_AS(refine_vertices(graph, s.points, s.step1, s.g_all, parameters, positions),
-                  InvalidInput);
-  positions.pop_back();
-  CHECK_THROWS_AS(
-      refine_vertices(graph, s.points, s.step1, s.g_all, RefinementParameters{}, positions),
-      std::logic_error);
+  CHECK_THROWS_AS(refine_vertices(graph, s.points, s.step1, s.g_all, parameters), InvalidInput);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -539,23 +498,22 @@ TEST_CASE("refine vertices: bad input throws InvalidInput") {
 
 TEST_CASE("polish: a chain along a crease stays one line on the crease") {
   const TwoPlanes s = two_planes(11, 90.0);
-  FeatureGraph graph(s.g_all.vertex_count());
+  FeatureGraph graph(s.g_all.representative_point);
   for (int y = 0; y + 1 < s.n; ++y) graph.add_edge(s.crease_segment(y), s.crease_segment(y + 1));
-  std::vector<Vec3> positions = s.g_all.representative_point;
   const std::vector<double> spacing = point_spacing(s.points, s.step1.one_rings);
   const std::vector<double> by_segment = segment_spacing(spacing, s.step1.segmentation);
   PolishContext context{s.points, s.step1, s.g_all, spacing, by_segment, 21.0, {}, {}, nullptr};
   PolishParameters parameters;
   parameters.two_scale_crease_test = false;
   PolishReport report;
-  const FeatureGraph r = polish(graph, positions, context, parameters, report);
+  const FeatureGraph r = polish(graph, context, parameters, report);
   CHECK(r.vertex_count() == std::size_t(s.n));
   CHECK(r.edge_count() == std::size_t(s.n - 1));
   // On the crease (the y axis) within a quarter of the sample spacing 1.
-  for (Index v : r.vertices()) CHECK(std::hypot(positions[v][0], positions[v][2]) < 0.25);
+  for (Index v : r.vertices()) CHECK(std::hypot(r.position(v)[0], r.position(v)[2]) < 0.25);
   SECTION("dropping the border lines without the border is a program error") {
     parameters.drop_border_lines = true;
-    CHECK_THROWS_AS(polish(graph, positions, context, parameters, report), std::logic_error);
+    CHECK_THROWS_AS(polish(graph, context, parameters, report), std::logic_error);
   }
 }
 

@@ -64,9 +64,8 @@ class StepClock {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-LineMesh to_line_mesh(const FeatureGraph& g_clean, const std::vector<Vec3>& positions,
-                      std::size_t segment_count, const std::vector<float>& crease_angles,
-                      Result& result) {
+LineMesh to_line_mesh(const FeatureGraph& g_clean, std::size_t segment_count,
+                      const std::vector<float>& crease_angles, Result& result) {
   LineMesh lines;
   auto segment = OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, int>(lines,
                                                                           kLineSegmentProperty);
@@ -74,7 +73,7 @@ LineMesh to_line_mesh(const FeatureGraph& g_clean, const std::vector<Vec3>& posi
       OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, float>(lines, kLineCreaseAngleProperty);
   std::vector<LineMesh::VertexHandle> handle(g_clean.slot_count());
   for (Index v : g_clean.vertices()) {
-    handle[v] = lines.add_vertex(positions[v]);
+    handle[v] = lines.add_vertex(g_clean.position(v));
     segment[handle[v]] = v < segment_count ? static_cast<int>(v) : -1;
     angle[handle[v]] = crease_angles[v];
     result.line_vertex_segment.push_back(v < segment_count ? v : kNoSegment);
@@ -151,14 +150,13 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   report.seconds_pruned_branches = clock.next(0.92, "removal of wrong endings");
   report.g_pruned_branches = size_of(graph);
 
-  graph = remove_wrong_endings(std::move(graph), g_all.representative_point, gp.long_branch);
+  graph = remove_wrong_endings(std::move(graph), gp.long_branch);
   if (pp.enabled && pp.repeat_short_ending_removal) {
     // Step 7, item 0 (polish.h): passes for the one-edge tails a pass leaves (rule 2 as in
     // every pass) until none removes an edge.
     for (std::size_t before = graph.edge_count() + 1; graph.edge_count() != before;) {
       before = graph.edge_count();
-      graph = remove_wrong_endings(std::move(graph), g_all.representative_point,
-                                   pp.short_ending_long_branch);
+      graph = remove_wrong_endings(std::move(graph), pp.short_ending_long_branch);
     }
   }
   report.seconds_wrong_endings = clock.next(0.93, "grow and connect");
@@ -171,11 +169,7 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
       segment_spacing(spacing_of_point, step1.segmentation);
   LongEdgeParameters long_edges;
   long_edges.factor = pp.enabled ? pp.max_edge_spacings : 0.0;
-  {
-    std::vector<Vec3> at = g_all.representative_point;
-    cut_edges_across_empty_space(graph, at, points, spacing_of_point, spacing_of_segment,
-                                 long_edges);
-  }
+  cut_edges_across_empty_space(graph, points, spacing_of_point, spacing_of_segment, long_edges);
   report.seconds_grow_connect = clock.next(0.97, "G_clean");
   report.g_grown = size_of(graph);
 
@@ -184,8 +178,7 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   report.g_clean = size_of(graph);
 
   // Step 7, ours (polish.h): the paper's G_clean ends at the representative points of the
-  // segments. New vertices get positions after the representative points.
-  std::vector<Vec3> positions = g_all.representative_point;
+  // segments, where step 7 starts from.
   CreaseTestParameters crease_test;
   // Automatic: the scale follows the normals' own smoothing (their neighbourhood), so
   // that the fits see the noise averaged out (measured on the curved set, issue 11).
@@ -212,7 +205,7 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
                                 cleaning,
                                 &border};
     PolishReport polished;
-    graph = polish(std::move(graph), positions, context, pp, polished);
+    graph = polish(std::move(graph), context, pp, polished);
     crease_angles = std::move(polished.crease_angles);
     report.border_vertex_count = polished.border_vertex_count;
   } else {
@@ -223,7 +216,7 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   report.seconds_polish = clock.next(1.0, "done");
   report.g_polished = size_of(graph);
 
-  result.lines = to_line_mesh(graph, positions, g_all.vertex_count(), crease_angles, result);
+  result.lines = to_line_mesh(graph, g_all.vertex_count(), crease_angles, result);
   result.normals = std::move(step1.normals);
   result.segment_of_point = std::move(step1.segmentation.segment_of_point);
   result.segment_is_large = g_all.is_large;

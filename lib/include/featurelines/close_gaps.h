@@ -26,13 +26,11 @@ struct GapClosingParameters {
 };
 
 /// Closes gaps between line ends (vertices of degree 1). New corner vertices are appended
-/// to the graph (FeatureGraph::add_slot) and their positions to `positions`. Candidates
-/// are applied greedily by increasing length, so the result is deterministic.
-/// \throw std::logic_error if positions.size() != graph.slot_count().
-FeatureGraph close_gaps(FeatureGraph graph, std::vector<Vec3>& positions,
-                        const GapClosingParameters& parameters);
+/// to the graph with their positions (FeatureGraph::add_slot). Candidates are applied
+/// greedily by increasing length, so the result is deterministic.
+FeatureGraph close_gaps(FeatureGraph graph, const GapClosingParameters& parameters);
 
 /// Median length of the graph's edges (0 if it has none): the scale of the gaps.
-double median_edge_length(const FeatureGraph& graph, const std::vector<Vec3>& positions);
+double median_edge_length(const FeatureGraph& graph);
 
 }  // namespace featurelines

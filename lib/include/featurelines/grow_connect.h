@@ -22,10 +22,8 @@ namespace featurelines {
 /// corner (eps = 90) is kept. Second rule: if both neighbours of p are endpoints and eps <
 /// 90 degrees, the longer of the two edges is removed (on equal lengths the one to the
 /// larger index). Vertices are treated in increasing index order on the current graph.
-/// \throw InvalidInput if long_branch < 1; std::logic_error if positions.size() !=
-/// graph.slot_count().
-FeatureGraph remove_wrong_endings(FeatureGraph graph, const std::vector<Vec3>& positions,
-                                  int long_branch);
+/// \throw InvalidInput if long_branch < 1.
+FeatureGraph remove_wrong_endings(FeatureGraph graph, int long_branch);
 
 /// Grows endpoints (degree 1) to isolated vertices (cases 1 and 2 of 2.6.1) and connects
 /// endpoints (cases 1 and 2 of 2.6.2), alternating until nothing changes, choosing among

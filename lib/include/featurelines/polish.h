@@ -73,15 +73,13 @@ struct PolishParameters {
 /// around its first vertex, so clusters never chain along a line), at the mean of their
 /// positions; edges follow their ends and collapse where both ends merge. Two chains of
 /// segments that run along one crease become one. Merged slots are removed from the graph.
-FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positions,
-                                  double radius);
+FeatureGraph merge_close_vertices(FeatureGraph graph, double radius);
 
 /// Ours: breaks the spurious cycles left where two parallel chains of segments were joined
 /// along one crease. Longest edges first: an edge is removed when it closes a cycle of at
 /// most `max_cycle_edges` edges that has at most 4 edges or is thin (isoperimetric quotient
 /// below 0.1). Round cycles, such as the rim of a small hole, stay.
-FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& positions,
-                                int max_cycle_edges);
+FeatureGraph break_short_cycles(FeatureGraph graph, int max_cycle_edges);
 
 /// Ours: removes the spikes near junctions. Where three creases meet, the chain of one may
 /// reach the corner through vertices that lie on another crease: the line runs out along
@@ -90,15 +88,14 @@ FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& pos
 /// edges of a junction (degree >= 3), is removed and its neighbours joined; passes in index
 /// order repeat while one removes a vertex (the neighbour may become a spike). A true sharp
 /// corner where only two creases meet is not near a junction and stays.
-FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
-                                        double max_angle_degrees);
+FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, double max_angle_degrees);
 
 /// Ours: slides the junctions into the corners. At a junction of degree 3, two neighbours
 /// continue each other (the most opposite directions) and the third is a chain attached
 /// there; when that chain's vertex is nearer to one of the two than to the junction, the
 /// chain was attached short of the corner: its edge moves to that neighbour, and again from
 /// there while it gets shorter. Every move shortens an edge, so it ends.
-FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Vec3>& positions);
+FeatureGraph slide_junctions_to_corners(FeatureGraph graph);
 
 /// What step 7 reads besides the graph and its options: the cloud, step 1's results, G_all,
 /// the sample spacings (empty_space.h), and the options of the earlier steps it reuses.
@@ -127,12 +124,11 @@ struct PolishReport {
   std::size_t border_vertex_count = 0;
 };
 
-/// Step 7 on G_clean, `positions` per vertex slot (the representative points of the
-/// segments on input; new vertices' positions are appended): items 1 to 6, the long-edge
+/// Step 7 on G_clean (its positions the representative points of the segments on input;
+/// the items move them and add vertices at positions of their own): items 1 to 6, the long-edge
 /// check at the end and, when asked, the removal of the border vertices, each followed by
 /// step 6 where it can leave short branches. Requires `parameters.enabled`.
-FeatureGraph polish(FeatureGraph graph, std::vector<Vec3>& positions,
-                    const PolishContext& context, const PolishParameters& parameters,
-                    PolishReport& report);
+FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
+                    const PolishParameters& parameters, PolishReport& report);
 
 }  // namespace featurelines

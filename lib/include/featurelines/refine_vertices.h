@@ -38,13 +38,13 @@ struct RefinementParameters {
 
 /// Moves each vertex of `graph` that is a segment (index < g_all.vertex_count()) onto the
 /// intersection line of the planes of the two large segments with the most points in its
-/// neighbourhood. Other vertices and vertices without two such planes stay. Positions are
-/// indexed by graph slot. Vertices on too shallow a crease are removed from `graph`.
+/// neighbourhood (the graph's positions move). Other vertices and vertices without two such
+/// planes stay. Vertices on too shallow a crease are removed from `graph`.
 /// `crease_angles`, if given, receives the two-scale crease angle per slot (NaN where none
 /// was measured, and at the gap vertices kept in a crease). Deterministic.
 void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
                      const FirstOrderSegmentation& step1, const SegmentGraph& g_all,
-                     const RefinementParameters& parameters, std::vector<Vec3>& positions,
+                     const RefinementParameters& parameters,
                      std::vector<float>* crease_angles = nullptr);
 
 }  // namespace featurelines

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace featurelines {
 
@@ -28,9 +29,18 @@ bool erase_sorted(std::vector<Index>& list, Index value) {
 }  // namespace
 
 FeatureGraph::FeatureGraph(std::size_t slot_count)
-    : adjacency_(slot_count), present_(slot_count, 0) {
-  if (slot_count > std::numeric_limits<Index>::max())
+    : FeatureGraph(std::vector<Vec3>(slot_count, Vec3(0, 0, 0))) {}
+
+FeatureGraph::FeatureGraph(std::vector<Vec3> positions)
+    : adjacency_(positions.size()), present_(positions.size(), 0),
+      positions_(std::move(positions)) {
+  if (positions_.size() > std::numeric_limits<Index>::max())
     throw std::logic_error("feature graph: too many vertex slots");
+}
+
+void FeatureGraph::set_position(Index v, const Vec3& position) {
+  check_slot(present_, v);
+  positions_[v] = position;
 }
 
 void FeatureGraph::add_vertex(Index v) {
@@ -40,12 +50,13 @@ void FeatureGraph::add_vertex(Index v) {
   ++vertex_count_;
 }
 
-Index FeatureGraph::add_slot() {
+Index FeatureGraph::add_slot(const Vec3& position) {
   if (present_.size() >= std::numeric_limits<Index>::max())
     throw std::logic_error("feature graph: too many vertex slots");
   const Index v = static_cast<Index>(present_.size());
   adjacency_.emplace_back();
   present_.push_back(1);
+  positions_.push_back(position);
   ++vertex_count_;
   return v;
 }

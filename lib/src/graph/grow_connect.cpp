@@ -27,13 +27,10 @@ using detail::distance;
 
 }  // namespace
 
-FeatureGraph remove_wrong_endings(FeatureGraph graph, const std::vector<Vec3>& positions,
-                                  int long_branch) {
+FeatureGraph remove_wrong_endings(FeatureGraph graph, int long_branch) {
   if (long_branch < 1) throw InvalidInput("remove_wrong_endings: LONG_BRANCH must be >= 1");
-  if (positions.size() != graph.slot_count())
-    throw std::logic_error("remove_wrong_endings: " + std::to_string(positions.size()) +
-                           " positions for " + std::to_string(graph.slot_count()) +
-                           " vertex slots");
+  // Only edges are removed below, so the positions stay where they are.
+  const std::vector<Vec3>& positions = graph.positions();
   const std::size_t slots = graph.slot_count();
   detail::BranchDepthSearch search(slots);
   std::vector<Index> tail;

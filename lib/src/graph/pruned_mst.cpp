@@ -46,7 +46,7 @@ FeatureGraph pruned_minimum_spanning_tree(const SegmentGraph& g_all) {
 FeatureGraph pruned_minimum_spanning_tree(const SegmentGraph& g_all, MstWeights weights) {
   detail::check_segment_graph(g_all);
   const std::size_t n = g_all.vertex_count();
-  FeatureGraph result(n);
+  FeatureGraph result(g_all.representative_point);
   for (std::size_t v = 0; v < n; ++v)
     if (!g_all.is_large[v]) result.add_vertex(static_cast<Index>(v));
 

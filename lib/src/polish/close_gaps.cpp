@@ -69,7 +69,8 @@ void mark_near(const FeatureGraph& g, Index p, int hops, std::vector<Index>& mar
 
 }  // namespace
 
-double median_edge_length(const FeatureGraph& graph, const std::vector<Vec3>& positions) {
+double median_edge_length(const FeatureGraph& graph) {
+  const std::vector<Vec3>& positions = graph.positions();
   std::vector<double> lengths;
   for (const Edge& e : graph.edges())
     lengths.push_back((positions[e.first] - positions[e.second]).norm());
@@ -79,10 +80,7 @@ double median_edge_length(const FeatureGraph& graph, const std::vector<Vec3>& po
   return *mid;
 }
 
-FeatureGraph close_gaps(FeatureGraph graph, std::vector<Vec3>& positions,
-                        const GapClosingParameters& parameters) {
-  if (positions.size() != graph.slot_count())
-    throw std::logic_error("close_gaps: one position per graph vertex slot is needed");
+FeatureGraph close_gaps(FeatureGraph graph, const GapClosingParameters& parameters) {
   if (!(parameters.max_gap >= 0) || !std::isfinite(parameters.max_gap))
     throw InvalidInput("close_gaps: max_gap must be finite and >= 0");
   if (parameters.direction_edges < 1)
@@ -91,6 +89,8 @@ FeatureGraph close_gaps(FeatureGraph graph, std::vector<Vec3>& positions,
   const double max_gap = parameters.max_gap;
   const double max_angle = detail::radians(parameters.max_angle_degrees);
   const int exclusion_hops = 2 * parameters.direction_edges + 2;
+  // The graph's own vector: indexing it stays valid when a corner slot is appended.
+  const std::vector<Vec3>& positions = graph.positions();
 
   std::vector<Index> ends;
   for (Index v : graph.vertices())
@@ -133,8 +133,7 @@ FeatureGraph close_gaps(FeatureGraph graph, std::vector<Vec3>& positions,
   for (const Candidate& c : candidates) {
     if (graph.degree(c.p) != 1 || graph.degree(c.q) != 1) continue;
     if (c.corner) {
-      const Index corner = graph.add_slot();
-      positions.push_back(c.meeting);
+      const Index corner = graph.add_slot(c.meeting);
       graph.add_edge(c.p, corner);
       graph.add_edge(corner, c.q);
     } else {

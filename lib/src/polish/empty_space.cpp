@@ -168,15 +168,13 @@ double local_spacing(const FeatureGraph& graph, const std::vector<double>& spaci
 
 }  // namespace
 
-std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>& positions,
-                                         const std::vector<Vec3>& points,
+std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<Vec3>& points,
                                          const std::vector<double>& point_spacing,
                                          const std::vector<double>& segment_spacing,
                                          const LongEdgeParameters& parameters) {
   if (!(parameters.factor > 0)) return 0;
-  if (positions.size() < graph.slot_count())
-    throw std::logic_error(
-        "cut_edges_across_empty_space: one position per vertex slot is needed");
+  // The graph's own vector: indexing it stays valid when a split appends a slot.
+  const std::vector<Vec3>& positions = graph.positions();
   std::vector<Edge> candidates, cut, split;
   std::vector<double> candidate_local, candidate_reach, split_local;
   std::vector<SampledSpace::Box> boxes;
@@ -236,9 +234,7 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, std::vector<Vec3>&
     graph.remove_edge(e.first, e.second);
     Index previous = e.first;
     for (int p = 1; p < pieces; ++p) {
-      const Index v = graph.add_slot();
-      if (positions.size() <= v) positions.resize(v + 1);
-      positions[v] = a + (b - a) * (float(p) / float(pieces));
+      const Index v = graph.add_slot(a + (b - a) * (float(p) / float(pieces)));
       graph.add_edge(previous, v);
       previous = v;
     }

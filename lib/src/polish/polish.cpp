@@ -15,11 +15,10 @@
 
 namespace featurelines {
 
-FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& positions,
-                                int max_cycle_edges) {
-  if (positions.size() != graph.slot_count())
-    throw std::logic_error("break_short_cycles: one position per graph vertex slot is needed");
+FeatureGraph break_short_cycles(FeatureGraph graph, int max_cycle_edges) {
   if (max_cycle_edges < 3) return graph;
+  // Only edges are removed below, so the positions stay where they are.
+  const std::vector<Vec3>& positions = graph.positions();
   std::vector<Edge> edges = graph.edges();
   std::vector<double> length(edges.size());
   for (std::size_t i = 0; i < edges.size(); ++i)
@@ -82,11 +81,9 @@ FeatureGraph break_short_cycles(FeatureGraph graph, const std::vector<Vec3>& pos
   return graph;
 }
 
-FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positions,
-                                  double radius) {
-  if (positions.size() != graph.slot_count())
-    throw std::logic_error("merge_close_vertices: one position per graph vertex slot is needed");
+FeatureGraph merge_close_vertices(FeatureGraph graph, double radius) {
   if (!(radius > 0)) return graph;
+  const std::vector<Vec3>& positions = graph.positions();
   const std::vector<Index> vertices = graph.vertices();
   // Vertices sorted by x: a cluster's candidates are in the slab |x - x_v| <= radius.
   std::vector<Index> by_x = vertices;
@@ -114,8 +111,8 @@ FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positio
       }
     means.emplace_back(v, sum / float(count));
   }
-  for (const auto& [v, mean] : means) positions[v] = mean;
-  FeatureGraph merged(graph.slot_count());
+  for (const auto& [v, mean] : means) graph.set_position(v, mean);
+  FeatureGraph merged(graph.positions());
   for (Index v : vertices) merged.add_vertex(cluster[v]);
   for (const Edge& e : graph.edges()) {
     const Index a = cluster[e.first], b = cluster[e.second];
@@ -124,12 +121,10 @@ FeatureGraph merge_close_vertices(FeatureGraph graph, std::vector<Vec3>& positio
   return merged;
 }
 
-FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Vec3>& positions,
-                                        double max_angle_degrees) {
-  if (positions.size() != graph.slot_count())
-    throw std::logic_error(
-        "remove_spikes_at_junctions: one position per graph vertex slot is needed");
+FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, double max_angle_degrees) {
   if (!(max_angle_degrees > 0)) return graph;
+  // Vertices and edges change below, never the positions.
+  const std::vector<Vec3>& positions = graph.positions();
   const double min_cos = std::cos(detail::radians(max_angle_degrees));
   // Within two edges of a junction: the spike's neighbour may itself be a spike's leftover.
   auto near_junction = [&](Index v) {
@@ -159,10 +154,9 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, const std::vector<Ve
   return graph;
 }
 
-FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Vec3>& positions) {
-  if (positions.size() != graph.slot_count())
-    throw std::logic_error(
-        "slide_junctions_to_corners: one position per graph vertex slot is needed");
+FeatureGraph slide_junctions_to_corners(FeatureGraph graph) {
+  // Only edges change below, never the positions.
+  const std::vector<Vec3>& positions = graph.positions();
   auto distance = [&](Index a, Index b) { return (positions[a] - positions[b]).norm(); };
   auto direction_cos = [&](Index j, Index a, Index b) {
     const Vec3 u = positions[a] - positions[j], w = positions[b] - positions[j];
@@ -200,14 +194,13 @@ FeatureGraph slide_junctions_to_corners(FeatureGraph graph, const std::vector<Ve
   return graph;
 }
 
-FeatureGraph polish(FeatureGraph graph, std::vector<Vec3>& positions,
-                    const PolishContext& context, const PolishParameters& parameters,
-                    PolishReport& report) {
+FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
+                    const PolishParameters& parameters, PolishReport& report) {
   const CleanUpParameters& cleaning = context.clean_up;
   LongEdgeParameters long_edges;
   long_edges.factor = parameters.max_edge_spacings;
   auto cut_long_edges = [&](const LongEdgeParameters& options) {
-    return cut_edges_across_empty_space(graph, positions, context.points, context.point_spacing,
+    return cut_edges_across_empty_space(graph, context.points, context.point_spacing,
                                         context.segment_spacing, options);
   };
   // Move the vertices onto the crease, merge the parallel chains this makes coincide, break
@@ -217,20 +210,18 @@ FeatureGraph polish(FeatureGraph graph, std::vector<Vec3>& positions,
   refinement.min_crease_angle_degrees = context.min_crease_angle_degrees;
   refinement.two_scale_crease_test = parameters.two_scale_crease_test;
   refinement.crease_test = context.crease_test;
-  refine_vertices(graph, context.points, context.step1, context.g_all, refinement, positions,
+  refine_vertices(graph, context.points, context.step1, context.g_all, refinement,
                   &report.crease_angles);
-  graph = merge_close_vertices(
-      std::move(graph), positions,
-      parameters.merge_radius_factor * median_edge_length(graph, positions));
-  graph = break_short_cycles(std::move(graph), positions, parameters.max_short_cycle_edges);
+  const double merge_radius = parameters.merge_radius_factor * median_edge_length(graph);
+  graph = merge_close_vertices(std::move(graph), merge_radius);
+  graph = break_short_cycles(std::move(graph), parameters.max_short_cycle_edges);
   GapClosingParameters closing;
-  closing.max_gap = parameters.gap_closing_factor * median_edge_length(graph, positions);
-  graph = close_gaps(std::move(graph), positions, closing);
+  closing.max_gap = parameters.gap_closing_factor * median_edge_length(graph);
+  graph = close_gaps(std::move(graph), closing);
   cut_long_edges(long_edges);
   graph = clean_up(std::move(graph), cleaning);
-  graph = slide_junctions_to_corners(std::move(graph), positions);
-  graph = remove_spikes_at_junctions(std::move(graph), positions,
-                                     parameters.max_spike_angle_degrees);
+  graph = slide_junctions_to_corners(std::move(graph));
+  graph = remove_spikes_at_junctions(std::move(graph), parameters.max_spike_angle_degrees);
   graph = clean_up(std::move(graph), cleaning);
   if (parameters.max_edge_spacings > 0) {
     // Ours (issue 12): no edge across empty space; a long edge over the surface is split,

@@ -45,10 +45,7 @@ bool plane_of(const PlaneFit& fit, Eigen::Vector3d& n, double& d) {
 
 void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
                      const FirstOrderSegmentation& step1, const SegmentGraph& g_all,
-                     const RefinementParameters& parameters, std::vector<Vec3>& positions,
-                     std::vector<float>* crease_angles) {
-  if (positions.size() != graph.slot_count())
-    throw std::logic_error("refine_vertices: one position per graph vertex slot is needed");
+                     const RefinementParameters& parameters, std::vector<float>* crease_angles) {
   if (parameters.rings < 1) throw InvalidInput("refine_vertices: rings must be >= 1");
   if (step1.segmentation.segment_of_point.size() != points.size() ||
       step1.one_rings.size() != points.size() || step1.normals.size() != points.size() ||
@@ -183,7 +180,8 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
       continue;
     }
     if (1 - c * c < min_sin * min_sin) continue;
-    const Eigen::Vector3d x(positions[v][0], positions[v][1], positions[v][2]);
+    const Vec3& at = graph.position(v);
+    const Eigen::Vector3d x(at[0], at[1], at[2]);
     Eigen::Vector3d y;
     // A junction where three independent planes meet is a corner: their common point.
     Eigen::Matrix3d planes;
@@ -204,7 +202,7 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     }
     const double limit = parameters.max_move_factor * parameters.max_move_factor * radius2;
     if ((y - x).squaredNorm() > limit) continue;
-    positions[v] = Vec3(float(y[0]), float(y[1]), float(y[2]));
+    graph.set_position(v, Vec3(float(y[0]), float(y[1]), float(y[2])));
   }
   for (Index v : shallow) graph.remove_vertex(v);
   // After the loop, so that every decision saw the measured angles: a gap vertex gets its
