@@ -14,8 +14,8 @@ set(FEATURELINES_TESTS
   test_grow_connect
   test_clean_up
   test_polish
-  test_peel
-  test_crease
+  test_peel_boundaries
+  test_crease_test
   test_outliers
   test_data_borders
   test_empty_space
