@@ -634,7 +634,15 @@ int run_degradations(const Options& o) {
         r.rotation_f1 = rotation_agreement(cloud.points, o.params, res.lines, tau, &r.rotated_vertices);
         if (!o.lines_dir.empty()) {
           std::filesystem::create_directories(o.lines_dir);
-          fl::write_lines_obj(o.lines_dir + "/" + c.name + "_" + r.degradation + ".obj", res.lines);
+          const std::string stem = o.lines_dir + "/" + c.name + "_" + r.degradation;
+          fl::write_lines_obj(stem + ".obj", res.lines);
+          // The degraded cloud and its clipped truth beside the lines (scripts/render_lines.py).
+          std::ofstream xyz(stem + ".xyz");
+          for (const fl::Vec3& p : cloud.points) xyz << p[0] << " " << p[1] << " " << p[2] << "\n";
+          std::ofstream truth(stem + "_truth.obj");
+          for (const auto& s : cloud.truth)
+            truth << "v " << s.a[0] << " " << s.a[1] << " " << s.a[2] << "\nv " << s.b[0] << " "
+                  << s.b[1] << " " << s.b[2] << "\nl -2 -1\n";
         }
       } catch (const std::exception& e) {
         r.error = e.what();
