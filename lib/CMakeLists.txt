@@ -23,6 +23,7 @@ add_library(featurelines
   src/segmentation/region_growing.cpp
   src/segmentation/segmentation.cpp
   src/segmentation/outliers.cpp
+  src/segmentation/scan_lines.cpp
   src/segmentation/peel_boundaries.cpp
   src/graph/segment_graph.cpp
   src/graph/feature_graph.cpp

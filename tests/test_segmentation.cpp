@@ -626,3 +626,129 @@ TEST_CASE("segmentation: bad input throws InvalidInput with a clear message") {
     REQUIRE_THROWS_WITH(segment_point_cloud(same, parameters), Contains("coincide"));
   }
 }
+
+namespace {
+
+/// Scan lines y = 0, 4, 8, 12, 16 in the plane z = 0, a point every 0.2 along x in
+/// [0, 20], each moved by up to 0.02 across the line and off the plane: the 15 nearest
+/// neighbours of a point all lie on its own line (the next one is 20 points away).
+std::vector<Vec3> scan_lines_in_plane() {
+  Random random(7);
+  std::vector<Vec3> points;
+  for (int line = 0; line < 5; ++line)
+    for (int i = 0; i <= 100; ++i)
+      points.emplace_back(float(0.2 * i), float(4.0 * line + random.uniform(-0.02, 0.02)),
+                          float(random.uniform(-0.02, 0.02)));
+  return points;
+}
+
+/// The line (0..4) a point of scan_lines_in_plane lies on.
+int line_of_point(const Vec3& p) { return int(std::lround(p[1] / 4.0)); }
+
+Vec3 unit_normal_of(const std::vector<Vec3>& points, Index i, IndexRange list) {
+  IndexLists one;
+  one.offsets.assign(points.size() + 1, 0);
+  for (std::size_t j = i + 1; j <= points.size(); ++j) one.offsets[j] = Index(list.size());
+  one.items.assign(list.begin(), list.end());
+  return estimate_normals(points, one)[i];
+}
+
+}  // namespace
+
+TEST_CASE("neighbours across scan lines: half from the next lines, both sides", "[segmentation][scan_lines]") {
+  const std::vector<Vec3> points = scan_lines_in_plane();
+  const IndexLists nearest = k_nearest_neighbors(points, 15);
+  const Index middle = 2 * 101 + 50;  // line y = 8, x = 10
+  for (Index q : nearest[middle]) REQUIRE(line_of_point(points[q]) == 2);
+
+  const IndexLists across = neighbors_across_scan_lines(points, nearest);
+  REQUIRE(across.size() == nearest.size());
+  for (std::size_t i = 0; i < points.size(); ++i) REQUIRE(across[i].size() == nearest[i].size());
+  // The nearest 8 stay; 7 come from the lines y = 4 and y = 12, at least 3 from each.
+  const IndexRange list = across[middle];
+  for (std::size_t j = 0; j < 8; ++j) REQUIRE(list[j] == nearest[middle][j]);
+  int below = 0, above = 0;
+  for (std::size_t j = 8; j < list.size(); ++j) {
+    const int line = line_of_point(points[list[j]]);
+    REQUIRE((line == 1 || line == 3));
+    (line == 1 ? below : above) += 1;
+    // The nearest of the next line: within 1 of x = 10.
+    REQUIRE(std::abs(points[list[j]][0] - 10.0f) <= 1.0f);
+  }
+  REQUIRE(below >= 3);
+  REQUIRE(above >= 3);
+  // The outer line has a next line on one side only: all 7 from it.
+  const IndexRange outer = across[50];
+  for (std::size_t j = 8; j < outer.size(); ++j) REQUIRE(line_of_point(points[outer[j]]) == 1);
+
+  // Its plane is the surface's: the normal within 1 degree of z (about the line alone it
+  // follows the jitter).
+  const Vec3 n = unit_normal_of(points, middle, list);
+  REQUIRE(std::abs(n[2]) > std::cos(1.0 * M_PI / 180));
+
+  // The 1-rings link the middle line to both next lines (each point's own Delaunay
+  // neighbours reach one side or the other, as the jitter leaves it); along the line alone
+  // they would not.
+  const IndexLists rings = one_ring_neighborhoods(points, across);
+  const IndexLists rings_along = one_ring_neighborhoods(points, nearest);
+  int links_below = 0, links_above = 0, links_along = 0;
+  for (Index i = 2 * 101; i < 3 * 101; ++i) {
+    for (Index q : rings[i]) {
+      links_below += line_of_point(points[q]) == 1;
+      links_above += line_of_point(points[q]) == 3;
+    }
+    for (Index q : rings_along[i]) links_along += line_of_point(points[q]) != 2;
+  }
+  REQUIRE(links_below >= 10);
+  REQUIRE(links_above >= 10);
+  REQUIRE(links_along == 0);
+}
+
+TEST_CASE("neighbours across scan lines: an even sample keeps its lists", "[segmentation][scan_lines]") {
+  Random random(3);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j)
+      points.emplace_back(float(i + random.uniform(-0.3, 0.3)), float(j + random.uniform(-0.3, 0.3)),
+                          float(random.uniform(-0.05, 0.05)));
+  const IndexLists nearest = k_nearest_neighbors(points, 15);
+  const IndexLists across = neighbors_across_scan_lines(points, nearest);
+  REQUIRE(across.offsets == nearest.offsets);
+  REQUIRE(across.items == nearest.items);
+}
+
+TEST_CASE("neighbours across scan lines: excluded points are never taken", "[segmentation][scan_lines]") {
+  const std::vector<Vec3> points = scan_lines_in_plane();
+  std::vector<char> excluded(points.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i) excluded[i] = line_of_point(points[i]) == 1;
+  const IndexLists nearest = k_nearest_neighbors(points, 15);
+  const IndexLists across = neighbors_across_scan_lines(points, nearest, &excluded);
+  const Index middle = 2 * 101 + 50;
+  for (std::size_t j = 8; j < across[middle].size(); ++j)
+    REQUIRE(line_of_point(points[across[middle][j]]) == 3);
+  // An excluded point keeps its list.
+  const Index on_excluded = 101 + 50;
+  REQUIRE(std::equal(across[on_excluded].begin(), across[on_excluded].end(),
+                     nearest[on_excluded].begin()));
+  std::vector<char> wrong(3, 0);
+  REQUIRE_THROWS_AS(neighbors_across_scan_lines(points, nearest, &wrong), InvalidInput);
+}
+
+TEST_CASE("segment_point_cloud on scan lines: one segment for the plane", "[segmentation][scan_lines]") {
+  const std::vector<Vec3> points = scan_lines_in_plane();
+  SegmentationParameters parameters;
+  parameters.normals = NormalEstimation::knn_pca;
+  const FirstOrderSegmentation with = segment_point_cloud(points, parameters);
+  REQUIRE(with.across_scan_line_count > points.size() / 2);
+  std::size_t largest = 0;
+  for (Index s : with.segmentation.segment_size) largest = std::max<std::size_t>(largest, s);
+  REQUIRE(largest > points.size() * 3 / 4);
+  parameters.adapt_to_scan_lines = false;
+  const FirstOrderSegmentation without = segment_point_cloud(points, parameters);
+  REQUIRE(without.across_scan_line_count == 0);
+  std::size_t largest_without = 0;
+  for (Index s : without.segmentation.segment_size)
+    largest_without = std::max<std::size_t>(largest_without, s);
+  // Without, each line is a segment of its own at most.
+  REQUIRE(largest_without <= 101);
+}

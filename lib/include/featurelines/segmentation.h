@@ -72,6 +72,16 @@ struct SegmentationParameters {
 /// \throw InvalidInput if there are fewer than k+1 points.
 IndexLists k_nearest_neighbors(const std::vector<Vec3>& points, int k);
 
+/// Ours (issue 12): neighbourhoods that span the surface on scan lines. A point whose
+/// neighbours all lie along one line (their spread ratio below 0.25: the gap to the next
+/// scan line is wider than their extent) keeps its nearest half and takes the other half
+/// from the nearest points off that line (beyond 3 RMS widths of it), balanced between its
+/// two sides; every other list is returned unchanged. Points flagged in `excluded`
+/// (outliers) are never taken and keep their lists. Each list keeps its length.
+IndexLists neighbors_across_scan_lines(const std::vector<Vec3>& points,
+                                       const IndexLists& k_neighbors,
+                                       const std::vector<char>* excluded = nullptr);
+
 /// The 1-ring of every point: its neighbours in the Delaunay triangulation of its k nearest
 /// neighbours projected on their least-squares plane (the point itself excluded), sorted by
 /// index. The relation is not forced to be symmetric (as in the paper).
@@ -121,6 +131,9 @@ struct FirstOrderSegmentation {
   double spread_ratio = 1.0;
   /// The k of the neighbourhoods used (2k on scan lines, see adapt_to_scan_lines).
   int k_used = 0;
+  /// The points whose neighbourhood lay along one scan line and was completed across it
+  /// (neighbors_across_scan_lines; adapt_to_scan_lines).
+  std::size_t across_scan_line_count = 0;
   Segmentation segmentation;
 };
 

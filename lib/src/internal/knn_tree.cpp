@@ -107,7 +107,8 @@ class NearestByDistanceThenIndex {
 }  // namespace
 
 void tree_neighbors(const std::vector<Vec3>& points, std::size_t kk,
-                    const std::vector<Index>* queries, const Index* rank, Index* items) {
+                    const std::vector<Index>* queries, const Index* rank, Index* items,
+                    bool compact) {
   const PointCloudAdaptor adaptor{points};
   // Leaf size 16: for k around 15 a little faster than nanoflann's default 10.
   KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
@@ -134,7 +135,8 @@ void tree_neighbors(const std::vector<Vec3>& points, std::size_t kk,
                              points[i].data(), std::uint32_t(previous - points.data()), 3));
         bound = r * r;
       }
-      NearestByDistanceThenIndex found(Index(i), kk, items + i * kk, distances.data(), bound,
+      const std::size_t slot = queries && compact ? std::size_t(position) : i;
+      NearestByDistanceThenIndex found(Index(i), kk, items + slot * kk, distances.data(), bound,
                                        rank);
       tree.findNeighbors(found, points[i].data(), nanoflann::SearchParams());
       previous = &points[i];

@@ -12,8 +12,10 @@ namespace featurelines::detail {
 
 /// The k nearest of the given queries (all points, in the tree's leaf order, when `queries`
 /// is null), each written to items[i * k ...] by (distance, rank; the index when rank is
-/// null), the query itself left out.
+/// null), the query itself left out. `compact`: query s of `queries` writes to
+/// items[s * k ...] instead (a buffer for the queries only).
 void tree_neighbors(const std::vector<Vec3>& points, std::size_t kk,
-                    const std::vector<Index>* queries, const Index* rank, Index* items);
+                    const std::vector<Index>* queries, const Index* rank, Index* items,
+                    bool compact = false);
 
 }  // namespace featurelines::detail

@@ -14,6 +14,13 @@ namespace featurelines::detail {
 IndexLists k_nearest_neighbors_ranked(const std::vector<Vec3>& points, int k,
                                       const Index* rank);
 
+/// neighbors_across_scan_lines, candidates ordered by (distance, rank); `changed`, if
+/// given, receives the number of lists rewritten.
+IndexLists neighbors_across_scan_lines_ranked(const std::vector<Vec3>& points,
+                                              const IndexLists& k_neighbors, const Index* rank,
+                                              const std::vector<char>* excluded,
+                                              std::size_t* changed = nullptr);
+
 /// one_ring_neighborhoods, each list sorted by rank instead of by index. `on_hull`, if
 /// given, receives per point whether it lies on the hull of its projected neighbours (its
 /// Voronoi cell reaches beyond twice the farthest one).

@@ -259,6 +259,16 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       result.is_outlier.resize(n);
       for (std::size_t i = 0; i < n; ++i) result.is_outlier[order[i]] = sorted_outlier[i];
     }
+    // The noise as the nearest neighbours see it (before they are completed across scan
+    // lines: the points of the next line are farther and would dilute it).
+    if (parameters.normals == NormalEstimation::automatic)
+      result.noise_level = median_residual(sorted, k_neighbors, position.data());
+    if (parameters.adapt_to_scan_lines) {
+      // Ours: where the neighbours are one scan line, half of them come from the next ones.
+      k_neighbors = detail::neighbors_across_scan_lines_ranked(
+          sorted, k_neighbors, order.data(), sorted_outlier.empty() ? nullptr : &sorted_outlier,
+          &result.across_scan_line_count);
+    }
     report(0.40, "1-rings");
     std::vector<char> sorted_hull;
     sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data(), &sorted_hull);
@@ -271,7 +281,6 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       // the k nearest neighbours average the noise out (measured: bench/results/quality.md).
       // The estimate of the input order (the same sample points, the same list order),
       // read in storage order.
-      result.noise_level = median_residual(sorted, k_neighbors, position.data());
       result.normals_used = result.noise_level > parameters.noise_threshold
                                 ? NormalEstimation::knn_pca
                                 : NormalEstimation::one_ring_pca;
@@ -291,6 +300,9 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
           IndexLists wide =
               detail::k_nearest_neighbors_ranked(sorted, result.normals_neighbors, order.data());
           if (result.outlier_count > 0) wide = without_outliers(wide, sorted_outlier);
+          if (parameters.adapt_to_scan_lines)
+            wide = detail::neighbors_across_scan_lines_ranked(
+                sorted, wide, order.data(), sorted_outlier.empty() ? nullptr : &sorted_outlier);
           sorted_normals = estimate_normals(sorted, wide);
         } else {
           result.normals_neighbors = result.k_used;
