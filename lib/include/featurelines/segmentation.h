@@ -73,7 +73,7 @@ struct SegmentationParameters {
 IndexLists k_nearest_neighbors(const std::vector<Vec3>& points, int k);
 
 /// Ours (issue 12): neighbourhoods that span the surface on scan lines. A point whose
-/// neighbours all lie along one line (their spread ratio below 0.25: the gap to the next
+/// neighbours all lie along one line (their spread ratio below 0.15: the gap to the next
 /// scan line is wider than their extent) keeps its nearest half and takes the other half
 /// from the nearest points off that line (beyond 3 RMS widths of it), balanced between its
 /// two sides; every other list is returned unchanged. Points flagged in `excluded`

@@ -27,8 +27,9 @@ namespace {
 
 /// A neighbourhood whose spread ratio (sqrt of the middle over the largest eigenvalue) is
 /// below this lies along one line. An even sample's are 0.6-0.9 (a straight data border's
-/// half disc about 0.5); one scan line's, with its width and noise, below 0.2.
-constexpr double kLineSpread = 0.25;
+/// half disc about 0.5), one scan line's (with its width and noise) 0.05-0.15; between
+/// them lie neighbourhoods that already reach a second line at their ends.
+constexpr double kLineSpread = 0.15;
 /// A point is off the line when its distance from it exceeds this many RMS widths of the
 /// line's own points (the width of a scan line and its noise, 3 sigma) ...
 constexpr double kOffLineWidths = 3.0;
