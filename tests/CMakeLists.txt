@@ -5,27 +5,35 @@ include(Catch)
 add_library(catch_main STATIC catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2)
 
+# One file per public header (lib/include/featurelines/NAME.h: test_NAME.cpp), then the
+# files of behaviour across headers.
 set(FEATURELINES_TESTS
   test_segmentation
+  test_peel_boundaries
+  test_outliers
   test_segment_graph
   test_feature_graph
+  test_graph_parameters
   test_pruned_mst
   test_prune_branches
   test_grow_connect
   test_clean_up
   test_polish
-  test_peel_boundaries
+  test_close_gaps
+  test_refine_vertices
   test_crease_test
-  test_outliers
   test_data_borders
   test_empty_space
   test_pipeline
   test_parameters
+  test_parameter_table
+  test_mesh
   test_io
+  test_write_lines
+  test_output_files
   test_tools
   test_end_to_end
   test_bad_input
-  test_write_lines
   test_face_loops
   test_outputs
   test_readers

@@ -1,14 +1,10 @@
 // Face loops: the closed cycles of the line graph that bound the part's surface patches, on
-// exact line graphs of a cube and a stepped block and on the lines the pipeline finds; and
-// the per-vertex data published on the line mesh.
+// exact line graphs of a cube and a stepped block and on the lines the pipeline finds.
 #include "featurelines/pipeline.h"
-#include "featurelines/segment_graph.h"
 #include "featurelines/tools/sampling.h"
 #include "featurelines/tools/shapes.h"
 
 #include <catch2/catch.hpp>
-
-#include <OpenMesh/Core/Utils/PropertyManager.hh>
 
 #include <algorithm>
 #include <cmath>
@@ -92,20 +88,6 @@ std::map<Edge, int> edge_uses(const std::vector<std::vector<Index>>& loops) {
     for (std::size_t i = 1; i < loop.size(); ++i)
       ++uses[{std::min(loop[i - 1], loop[i]), std::max(loop[i - 1], loop[i])}];
   return uses;
-}
-
-std::vector<Vec3> cube_cloud_with_normals(std::vector<Vec3>& normals) {
-  const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 12000, 3);
-  normals.clear();
-  for (const Vec3& p : points) {
-    int axis = 0;
-    for (int d = 1; d < 3; ++d)
-      if (std::abs(p[d]) > std::abs(p[axis])) axis = d;
-    Vec3 n(0, 0, 0);
-    n[axis] = p[axis] > 0 ? 1.0f : -1.0f;
-    normals.push_back(n);
-  }
-  return points;
 }
 
 }  // namespace
@@ -218,76 +200,4 @@ TEST_CASE("face loops: with the defaults, the sampled cube's six faces", "[!mayf
   const Result result = extract_feature_lines(points, {});
   std::set<std::pair<int, int>> faces;
   CHECK(cube_faces_bounded(result.lines, faces) == 6);
-}
-
-TEST_CASE("line mesh: the segment of each vertex as a named OpenMesh property") {
-  const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 8000, 7);
-  const Result result = extract_feature_lines(points, {});
-  REQUIRE(result.lines.n_vertices() > 0);
-  REQUIRE(OpenMesh::hasProperty<OpenMesh::VertexHandle, int>(result.lines, kLineSegmentProperty));
-  auto segment = OpenMesh::getProperty<OpenMesh::VertexHandle, int>(
-      const_cast<LineMesh&>(result.lines), kLineSegmentProperty);
-  for (auto v : result.lines.vertices()) {
-    const Index s = result.line_vertex_segment[v.idx()];
-    CHECK(segment[v] == (s == kNoSegment ? -1 : static_cast<int>(s)));
-  }
-}
-
-TEST_CASE("exact input normals: a cube gives its lines (the size threshold is capped)") {
-  std::vector<Vec3> normals;
-  const std::vector<Vec3> points = cube_cloud_with_normals(normals);
-  Parameters parameters;
-  parameters.segmentation.normals = NormalEstimation::input;
-  const Result result = extract_feature_lines(points, parameters, {}, &normals);
-  // Exact normals: region growing makes one segment per face; the paper's mean size would
-  // make the faces below it small and give no line at all.
-  CHECK(result.report.large_segment_size < 12000 / 6 * 9 / 10);  // below every face's size
-  REQUIRE(result.lines.n_edges() > 0);
-  // Every line vertex lies near a cube edge (two coordinates at +-0.5), and every one of the
-  // 12 edges is reached.
-  std::set<std::pair<int, int>> edges_reached;  // (free axis, signs of the two others)
-  for (auto v : result.lines.vertices()) {
-    const Vec3 p = result.lines.point(v);
-    int on_faces = 0, free_axis = 0, signs = 0;
-    for (int d = 0; d < 3; ++d) {
-      if (std::abs(std::abs(p[d]) - 0.5f) < 0.05f) {  // 2 point spacings
-        ++on_faces;
-        signs = 2 * signs + (p[d] > 0 ? 1 : 0);
-      } else {
-        free_axis = d;
-      }
-    }
-    if (on_faces < 2) UNSCOPED_INFO("off the edges: " << p);
-    CHECK(on_faces >= 2);
-    if (on_faces == 2) edges_reached.insert({free_axis, signs});
-  }
-  CHECK(edges_reached.size() == 12);
-  CHECK(face_loops(result.lines).size() >= 6);
-}
-
-TEST_CASE("automatic large segment size: the paper's mean, capped where there is no small segment") {
-  Segmentation many_small;  // 2 faces of 1000 and 100 segments of 2: mean 12
-  many_small.segment_size = {1000, 1000};
-  many_small.segment_size.resize(102, 2);
-  many_small.segment_of_point.resize(2200);
-  CHECK(automatic_large_segment_size(many_small) == mean_segment_size(many_small));
-  Segmentation faces_only;  // 6 faces of about 1000: the mean would make half of them small
-  faces_only.segment_size = {990, 1000, 1005, 1010, 995, 1000};
-  faces_only.segment_of_point.resize(6000);
-  CHECK(mean_segment_size(faces_only) == 1000);
-  CHECK(automatic_large_segment_size(faces_only) <= 990);  // every face is large
-  // Very noisy normals: most points are one-point segments, the median point's too. The
-  // paper's threshold (2: the one-point segments are candidates) stays; a cap of 1 would
-  // make every segment large and give no line at all.
-  Segmentation noisy;
-  noisy.segment_size.assign(1500, 1);
-  noisy.segment_size.resize(1600, 5);
-  noisy.segment_of_point.resize(2000);
-  CHECK(mean_segment_size(noisy) == 2);
-  CHECK(automatic_large_segment_size(noisy) == 2);
-  // Outliers' one-point segments count neither in the mean nor in the median.
-  Segmentation with_outliers = many_small;
-  with_outliers.segment_size.resize(102 + 50, 1);
-  with_outliers.segment_of_point.resize(2250);
-  CHECK(automatic_large_segment_size(with_outliers, 50) == automatic_large_segment_size(many_small));
 }

@@ -217,3 +217,30 @@ TEST_CASE("G_large_neighbors: an inconsistent G_all throws") {
     CHECK_THROWS_AS(find_large_neighbors(g, 1), InvalidInput);
   }
 }
+
+TEST_CASE("automatic large segment size: the paper's mean, capped where there is no small segment") {
+  Segmentation many_small;  // 2 faces of 1000 and 100 segments of 2: mean 12
+  many_small.segment_size = {1000, 1000};
+  many_small.segment_size.resize(102, 2);
+  many_small.segment_of_point.resize(2200);
+  CHECK(automatic_large_segment_size(many_small) == mean_segment_size(many_small));
+  Segmentation faces_only;  // 6 faces of about 1000: the mean would make half of them small
+  faces_only.segment_size = {990, 1000, 1005, 1010, 995, 1000};
+  faces_only.segment_of_point.resize(6000);
+  CHECK(mean_segment_size(faces_only) == 1000);
+  CHECK(automatic_large_segment_size(faces_only) <= 990);  // every face is large
+  // Very noisy normals: most points are one-point segments, the median point's too. The
+  // paper's threshold (2: the one-point segments are candidates) stays; a cap of 1 would
+  // make every segment large and give no line at all.
+  Segmentation noisy;
+  noisy.segment_size.assign(1500, 1);
+  noisy.segment_size.resize(1600, 5);
+  noisy.segment_of_point.resize(2000);
+  CHECK(mean_segment_size(noisy) == 2);
+  CHECK(automatic_large_segment_size(noisy) == 2);
+  // Outliers' one-point segments count neither in the mean nor in the median.
+  Segmentation with_outliers = many_small;
+  with_outliers.segment_size.resize(102 + 50, 1);
+  with_outliers.segment_of_point.resize(2250);
+  CHECK(automatic_large_segment_size(with_outliers, 50) == automatic_large_segment_size(many_small));
+}

@@ -626,3 +626,52 @@ TEST_CASE("segmentation: bad input throws InvalidInput with a clear message") {
     REQUIRE_THROWS_WITH(segment_point_cloud(same, parameters), Contains("coincide"));
   }
 }
+
+// ---------------------------------------------------------------------------------------
+// estimate_noise_level and NormalEstimation::automatic
+
+namespace {
+
+void add_noise(std::vector<Vec3>& points, double sigma, std::uint64_t seed) {
+  Random random(seed);
+  for (Vec3& p : points)
+    for (int i = 0; i < 3; ++i) p[i] += float(sigma * random.gaussian());
+}
+
+}  // namespace
+
+TEST_CASE("noise level: exact plane samples give about 0 and noisy ones clearly more") {
+  const double h = 0.1;
+  std::vector<Vec3> plane;
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 30; ++i) plane.emplace_back(float(i * h), float(j * h), 0.f);
+  const double clean = estimate_noise_level(plane, k_nearest_neighbors(plane, 15));
+  CHECK(clean >= 0.0);
+  CHECK(clean < 1e-4);
+  std::vector<Vec3> noisy = plane;
+  add_noise(noisy, 0.3 * h, 5);
+  const double noise = estimate_noise_level(noisy, k_nearest_neighbors(noisy, 15));
+  INFO("clean " << clean << ", noisy " << noise);
+  CHECK(noise > 0.05);
+  SECTION("a list per point is needed") {
+    const IndexLists knn = k_nearest_neighbors(plane, 15);
+    std::vector<Vec3> fewer(plane.begin(), plane.end() - 1);
+    CHECK_THROWS_AS(estimate_noise_level(fewer, knn), InvalidInput);
+  }
+}
+
+TEST_CASE("noise level: automatic normals pick one_ring_pca when clean and knn_pca when noisy") {
+  const double h = 0.1;
+  std::vector<Vec3> points = perpendicular_planes(24, h);
+  SegmentationParameters parameters;
+  parameters.normals = NormalEstimation::automatic;
+  const FirstOrderSegmentation clean = segment_point_cloud(points, parameters);
+  INFO("clean noise level " << clean.noise_level);
+  CHECK(clean.noise_level < parameters.noise_threshold);
+  CHECK(clean.normals_used == NormalEstimation::one_ring_pca);
+  add_noise(points, 0.3 * h, 11);
+  const FirstOrderSegmentation noisy = segment_point_cloud(points, parameters);
+  INFO("noisy noise level " << noisy.noise_level);
+  CHECK(noisy.noise_level > parameters.noise_threshold);
+  CHECK(noisy.normals_used == NormalEstimation::knn_pca);
+}

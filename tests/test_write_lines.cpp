@@ -2,7 +2,6 @@
 // the format by extension, and atomic writing: a failed write leaves no file.
 #include "featurelines/errors.h"
 #include "featurelines/io.h"
-#include "featurelines/output_files.h"
 #include "featurelines/pipeline.h"
 #include "featurelines/write_lines.h"
 
@@ -341,45 +340,4 @@ TEST_CASE("write_lines: writing is atomic, a failure leaves no file") {
   SECTION("a full device fails with an error") {
     CHECK_THROWS_AS(write_lines("/dev/full", mesh, LineFormat::obj), IoError);
   }
-}
-
-TEST_CASE("output files: all or none, never an input, never twice the same file") {
-  TempDir dir("test_write_lines");
-  const std::string input = dir.file("cloud.ply");
-  std::ofstream(input) << "input";
-  SECTION("an output equal to the input, by name, by path or by hard link, is refused") {
-    fs::create_hard_link(input, dir.file("hard.ply"));
-    fs::create_directory(dir.file("sub"));
-    for (const std::string& target :
-         {input, dir.file("sub/../cloud.ply"), dir.file("hard.ply")}) {
-      INFO(target);
-      OutputFiles files({input});
-      CHECK_THROWS_WITH(files.add(target, "the lines"), Catch::Contains("input"));
-    }
-    CHECK(read_bytes(input) == "input");
-  }
-  SECTION("two outputs to one file are refused") {
-    OutputFiles files({input});
-    files.add(dir.file("a.obj"), "the lines");
-    CHECK_THROWS_WITH(files.add(dir.file("./a.obj"), "the segments"),
-                      Catch::Contains("same file"));
-  }
-  SECTION("without commit nothing is left; with commit, every output") {
-    {
-      OutputFiles files({input});
-      std::ofstream(files.add(dir.file("a.obj"), "a")) << "a";
-      std::ofstream(files.add(dir.file("b.ply"), "b")) << "b";
-    }
-    CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);
-    OutputFiles files({input});
-    std::ofstream(files.add(dir.file("a.obj"), "a")) << "a";
-    std::ofstream(files.add(dir.file("b.ply"), "b")) << "b";
-    CHECK_FALSE(fs::exists(dir.file("a.obj")));
-    files.commit();
-    CHECK(read_bytes(dir.file("a.obj")) == "a");
-    CHECK(read_bytes(dir.file("b.ply")) == "b");
-    CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 3);
-  }
-  CHECK(same_file(input, dir.file("./cloud.ply")));
-  CHECK_FALSE(same_file(input, dir.file("other.ply")));
 }
