@@ -27,6 +27,9 @@ set(FEATURELINES_TESTS
   test_pipeline
   test_parameters
   test_parameter_table
+  test_report_json
+  test_errors
+  test_types
   test_mesh
   test_io
   test_write_lines

@@ -63,6 +63,29 @@ TEST_CASE("close gaps: two collinear chains facing each other") {
   }
 }
 
+TEST_CASE("close gaps: ends facing each other off their directions by more than the limit stay open") {
+  // Chain 0..3 on the x axis ends at (3, 0) pointing +x; chain 4..7 runs back from its end
+  // 4 = (4, 1.5), pointing -x. The ends are 1.8 apart (within max_gap), each 56 degrees
+  // off its own direction from the other: parallel rays, so no corner, no T either.
+  std::vector<Vec3> positions(8);
+  put_line(positions, 0, 4, P(0, 0), P(1, 0));
+  put_line(positions, 4, 4, P(4, 1.5), P(1, 0));
+  const FeatureGraph g = make_graph(positions, concat(path_range(0, 3), path_range(4, 7)));
+  GapClosingParameters parameters;
+  parameters.max_gap = 2.0;
+  SECTION("max_angle_degrees 40 (the default): apart") {
+    const FeatureGraph r = close_gaps(g, parameters);
+    CHECK(r.edges() == g.edges());
+    CHECK(r.slot_count() == 8);
+  }
+  SECTION("max_angle_degrees 60: joined directly") {
+    parameters.max_angle_degrees = 60.0;
+    const FeatureGraph r = close_gaps(g, parameters);
+    CHECK(r.edges() == sorted(concat(g.edges(), path({3, 4}))));
+    CHECK(r.slot_count() == 8);
+  }
+}
+
 TEST_CASE("close gaps: ends stopping short of a right-angle corner meet at a new corner") {
   // Chain 0..3 along y = 0 from x = -4 to its end 3 at (-1, 0); chain 4..7 along x = 0 from
   // y = 4 down to its end 7 at (0, 1). The corner is the origin.

@@ -64,3 +64,35 @@ TEST_CASE("exact input normals: a cube gives its lines (the size threshold is ca
   CHECK(edges_reached.size() == 12);
   CHECK(face_loops(result.lines).size() >= 6);
 }
+
+TEST_CASE("graph parameters: the paper's plain mean on exact normals makes every face small") {
+  std::vector<Vec3> normals;
+  const std::vector<Vec3> points = cube_cloud_with_normals(normals);
+  Parameters parameters;
+  parameters.segmentation.normals = NormalEstimation::input;
+  parameters.graph.plain_mean_segment_size = true;
+  const Result result = extract_feature_lines(points, parameters, {}, &normals);
+  // Region growing makes one segment per face: the paper's mean is a face's size,
+  // 12000 / 6, every segment counts as small and no line is found (what the cap of the
+  // test above avoids).
+  CHECK(result.report.large_segment_size == 12000 / 6);
+  CHECK(result.report.small_segment_count == result.report.segment_count);
+  CHECK(result.lines.n_edges() == 0);
+}
+
+TEST_CASE("graph parameters: a given large_segment_size is the small/large threshold") {
+  const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 8000, 7);
+  Parameters parameters;
+  parameters.graph.large_segment_size = 37;
+  const Result result = extract_feature_lines(points, parameters);
+  CHECK(result.report.large_segment_size == 37);
+  std::vector<std::size_t> size(result.segment_is_large.size(), 0);
+  for (Index s : result.segment_of_point) ++size[s];
+  std::size_t small = 0;
+  for (std::size_t s = 0; s < size.size(); ++s) {
+    INFO("segment " << s << " of " << size[s] << " points");
+    CHECK(bool(result.segment_is_large[s]) == (size[s] >= 37));
+    small += result.segment_is_large[s] ? 0 : 1;
+  }
+  CHECK(result.report.small_segment_count == small);
+}
