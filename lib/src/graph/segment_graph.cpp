@@ -4,6 +4,7 @@
 #include "featurelines/errors.h"
 #include "graph/graph_checks.h"
 #include "internal/block_gather.h"
+#include "internal/rings.h"
 
 #include <algorithm>
 #include <array>
@@ -179,20 +180,22 @@ IndexLists find_large_neighbors(const SegmentGraph& g_all, int search_depth,
         // The paper's reading (nearest_only): the search goes one step further only while
         // nothing large has been found.
         if (nearest_only && !found.empty()) break;
-        next.clear();
-        for (Index v : frontier)
-          for (Index u : g_all.neighbors[v]) {
-            if (g_all.is_large[u]) {
-              if (seen_large[u] != stamp) {
-                seen_large[u] = stamp;
-                found.push_back(u);
+        // Large neighbours are collected, never passed through; small ones form the next
+        // ring while the depth allows.
+        detail::next_ring(
+            frontier, next, [&](Index v) { return g_all.neighbors[v]; },
+            [&](Index, Index u) {
+              if (g_all.is_large[u]) {
+                if (seen_large[u] != stamp) {
+                  seen_large[u] = stamp;
+                  found.push_back(u);
+                }
+                return false;
               }
-            } else if (level < search_depth && seen_small[u] != stamp) {
+              if (level >= search_depth || seen_small[u] == stamp) return false;
               seen_small[u] = stamp;
-              next.push_back(u);
-            }
-          }
-        frontier.swap(next);
+              return true;
+            });
       }
       std::sort(found.begin(), found.end());
     }

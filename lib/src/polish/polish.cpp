@@ -7,6 +7,7 @@
 #include "featurelines/refine_vertices.h"
 
 #include "internal/geometry.h"
+#include "internal/rings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,25 +38,23 @@ FeatureGraph break_short_cycles(FeatureGraph graph, int max_cycle_edges) {
     cycle.clear();
     frontier.assign(1, a);
     seen[a] = stamp;
-    for (int h = 0; h < hops; ++h) {
-      next.clear();
-      for (Index v : frontier)
-        for (Index u : graph.neighbors(v)) {
-          if (v == a && u == b) continue;
-          if (u == b) {
-            for (Index w = v; w != a; w = parent[w]) cycle.push_back(w);
-            cycle.push_back(a);
-            cycle.push_back(b);
-            return;
-          }
-          if (seen[u] != stamp) {
+    for (int h = 0; h < hops && cycle.empty(); ++h)
+      detail::next_ring(
+          frontier, next, [&](Index v) -> const std::vector<Index>& { return graph.neighbors(v); },
+          [&](Index v, Index u) {
+            // The first way to b found ends the search (the rest of its ring joins nothing).
+            if (!cycle.empty() || (v == a && u == b)) return false;
+            if (u == b) {
+              for (Index w = v; w != a; w = parent[w]) cycle.push_back(w);
+              cycle.push_back(a);
+              cycle.push_back(b);
+              return false;
+            }
+            if (seen[u] == stamp) return false;
             seen[u] = stamp;
             parent[u] = v;
-            next.push_back(u);
-          }
-        }
-      frontier.swap(next);
-    }
+            return true;
+          });
   };
   // Isoperimetric quotient 4 pi area / perimeter^2: 1 for a circle, near 0 for a cycle
   // whose two sides run along the same crease.
