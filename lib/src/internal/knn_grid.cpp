@@ -192,19 +192,15 @@ class Grid {
                                              std::int64_t(extent_ / cell_size_) + 1);
     int bits = 1;
     while ((std::int64_t(1) << bits) < cells_per_axis_) ++bits;
-    const double top = double(cells_per_axis_ - 1);
+    const std::uint32_t top = std::uint32_t(cells_per_axis_ - 1);
 
     std::vector<KeyIndex> keys = detail::large_vector<KeyIndex>(n);
     const std::int64_t count = std::int64_t(n);
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-    for (std::int64_t i = 0; i < count; ++i) {
-      std::uint32_t c[3];
-      for (int d = 0; d < 3; ++d) {
-        const double t = std::floor((double(points[std::size_t(i)][d]) - lo_[d]) / cell_size_);
-        c[d] = t <= 0 ? 0u : t >= top ? std::uint32_t(top) : std::uint32_t(t);
-      }
-      keys[std::size_t(i)] = {morton(c[0], c[1], c[2]), Index(i)};
-    }
+    for (std::int64_t i = 0; i < count; ++i)
+      keys[std::size_t(i)] = {
+          cell_key(points[std::size_t(i)], lo_, top, [this](double x) { return x / cell_size_; }),
+          Index(i)};
     radix_sort(keys, 3 * bits);
 
     // Cells, their point runs, the points in that order, the hash.
@@ -248,14 +244,8 @@ class Grid {
     const std::uint32_t top = (1u << kBits) - 1;
     std::vector<std::uint64_t> keys;
     keys.reserve(n / stride + 1);
-    for (std::size_t i = 0; i < n; i += stride) {
-      std::uint32_t c[3];
-      for (int d = 0; d < 3; ++d) {
-        const double t = std::floor((double(points[i][d]) - lo_[d]) * scale);
-        c[d] = t <= 0 ? 0u : t >= top ? top : std::uint32_t(t);
-      }
-      keys.push_back(morton(c[0], c[1], c[2]));
-    }
+    for (std::size_t i = 0; i < n; i += stride)
+      keys.push_back(cell_key(points[i], lo_, top, [scale](double x) { return x * scale; }));
     std::sort(keys.begin(), keys.end());
     std::array<double, kBits + 1> cells{};
     for (int level = 0; level <= kBits; ++level) cells[std::size_t(level)] = 1;

@@ -95,14 +95,10 @@ std::vector<Index> detail::morton_order(const std::vector<Vec3>& points) {
   std::vector<KeyIndex> keys = detail::large_vector<KeyIndex>(n);
   const std::int64_t count = std::int64_t(n);
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t i = 0; i < count; ++i) {
-    std::uint32_t c[3];
-    for (int d = 0; d < 3; ++d) {
-      const double t = std::floor((double(points[std::size_t(i)][d]) - lo[d]) * scale);
-      c[d] = t <= 0 ? 0u : t >= top ? top : std::uint32_t(t);
-    }
-    keys[std::size_t(i)] = {morton(c[0], c[1], c[2]), Index(i)};
-  }
+  for (std::int64_t i = 0; i < count; ++i)
+    keys[std::size_t(i)] = {
+        cell_key(points[std::size_t(i)], lo, top, [scale](double x) { return x * scale; }),
+        Index(i)};
   radix_sort(keys, 3 * kOrderBits);
   std::vector<Index> order = detail::large_vector<Index>(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = keys[i].index;

@@ -4,6 +4,7 @@
 
 #include "featurelines/types.h"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -34,6 +35,20 @@ inline std::uint32_t compact_bits(std::uint64_t x) {
 /// The Morton key of cell (x, y, z): their bits interleaved, x lowest.
 inline std::uint64_t morton(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   return spread_bits(x) | (spread_bits(y) << 1) | (spread_bits(z) << 2);
+}
+
+/// The Morton key of the grid cell holding p: per axis floor(to_cells(p[d] - lo[d])),
+/// clamped to [0, top]. to_cells turns a coordinate offset into cells; each grid passes its
+/// own (a product by cells per length, or a quotient by the cell edge), so the rounding is
+/// the one its searches assume.
+template <class ToCells>
+std::uint64_t cell_key(const Vec3& p, const double lo[3], std::uint32_t top, ToCells&& to_cells) {
+  std::uint32_t c[3];
+  for (int d = 0; d < 3; ++d) {
+    const double t = std::floor(to_cells(double(p[d]) - lo[d]));
+    c[d] = t <= 0 ? 0u : t >= top ? top : std::uint32_t(t);
+  }
+  return morton(c[0], c[1], c[2]);
 }
 
 /// A key and the index it sorts.
