@@ -3,6 +3,7 @@
 #include "featurelines/tools/evaluation.h"
 
 #include "featurelines/errors.h"
+#include "vec3d.h"
 
 #include <nanoflann.hpp>
 
@@ -15,27 +16,16 @@
 namespace featurelines::tools {
 namespace {
 
-struct V3 {
-  double x = 0, y = 0, z = 0;
-};
-V3 to_d(const Vec3& p) { return {p[0], p[1], p[2]}; }
-V3 sub(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 lerp(const V3& a, const V3& b, double t) {
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
-}
-double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-double length(const V3& a) { return std::sqrt(dot(a, a)); }
-
 /// A weighted sample of a set of segments: its position and the length it stands for.
 struct Sample {
-  V3 p;
+  Vec3d p;
   double weight;
 };
 
 /// Splits a segment into ceil(len / step) equal pieces and calls f(a, b, piece_index, n).
 template <class F>
-void split(const V3& a, const V3& b, double step, F&& f) {
-  const double len = length(sub(b, a));
+void split(const Vec3d& a, const Vec3d& b, double step, F&& f) {
+  const double len = norm(sub(b, a));
   const std::size_t n =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
   for (std::size_t i = 0; i < n; ++i)
@@ -43,12 +33,12 @@ void split(const V3& a, const V3& b, double step, F&& f) {
 }
 
 /// Piece midpoints at spacing <= step, each weighted by its piece's length.
-std::vector<Sample> sample_segments(const std::vector<std::pair<V3, V3>>& segments,
+std::vector<Sample> sample_segments(const std::vector<std::pair<Vec3d, Vec3d>>& segments,
                                     double step) {
   std::vector<Sample> samples;
   for (const auto& s : segments)
-    split(s.first, s.second, step, [&](const V3& a, const V3& b, std::size_t, std::size_t) {
-      samples.push_back({lerp(a, b, 0.5), length(sub(b, a))});
+    split(s.first, s.second, step, [&](const Vec3d& a, const Vec3d& b, std::size_t, std::size_t) {
+      samples.push_back({lerp(a, b, 0.5), norm(sub(b, a))});
     });
   return samples;
 }
@@ -64,13 +54,13 @@ class SegmentIndex {
     double t = 0;  ///< position of the closest point on that segment, in [0, 1]
   };
 
-  SegmentIndex(std::vector<std::pair<V3, V3>> segments, double max_piece)
+  SegmentIndex(std::vector<std::pair<Vec3d, Vec3d>> segments, double max_piece)
       : segments_(std::move(segments)) {
     for (std::size_t s = 0; s < segments_.size(); ++s)
       split(segments_[s].first, segments_[s].second, max_piece,
-            [&](const V3& a, const V3& b, std::size_t, std::size_t) {
+            [&](const Vec3d& a, const Vec3d& b, std::size_t, std::size_t) {
               pieces_.push_back({a, b, s});
-              half_piece_ = std::max(half_piece_, 0.5 * length(sub(b, a)));
+              half_piece_ = std::max(half_piece_, 0.5 * norm(sub(b, a)));
             });
     adaptor_.pieces = &pieces_;
     tree_ = std::make_unique<Tree>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
@@ -82,7 +72,7 @@ class SegmentIndex {
   SegmentIndex& operator=(const SegmentIndex&) = delete;
 
   /// Whether some segment passes within r of p.
-  bool within(const V3& p, double r, std::vector<std::pair<std::size_t, double>>& scratch) const {
+  bool within(const Vec3d& p, double r, std::vector<std::pair<std::size_t, double>>& scratch) const {
     if (pieces_.empty()) return false;
     std::size_t index;
     double d2;
@@ -97,7 +87,7 @@ class SegmentIndex {
     return false;
   }
 
-  Nearest nearest(const V3& p, std::vector<std::pair<std::size_t, double>>& scratch) const {
+  Nearest nearest(const Vec3d& p, std::vector<std::pair<std::size_t, double>>& scratch) const {
     Nearest best;
     if (pieces_.empty()) return best;
     std::size_t index;
@@ -116,8 +106,8 @@ class SegmentIndex {
       if (d < best.distance) {
         const Piece& piece = pieces_[m.first];
         const auto& seg = segments_[piece.segment];
-        const double seg_len = length(sub(seg.second, seg.first));
-        const double along = length(sub(lerp(piece.a, piece.b, t), seg.first));
+        const double seg_len = norm(sub(seg.second, seg.first));
+        const double along = norm(sub(lerp(piece.a, piece.b, t), seg.first));
         best = {d, piece.segment, seg_len > 0 ? along / seg_len : 0.0};
       }
     }
@@ -126,7 +116,7 @@ class SegmentIndex {
 
  private:
   struct Piece {
-    V3 a, b;
+    Vec3d a, b;
     std::size_t segment;
   };
   struct Adaptor {
@@ -147,30 +137,30 @@ class SegmentIndex {
                                                    Adaptor, 3, std::size_t>;
 
   /// Distance from p to a piece and the position of the closest point on it.
-  std::pair<double, double> piece_distance(std::size_t i, const V3& p) const {
+  std::pair<double, double> piece_distance(std::size_t i, const Vec3d& p) const {
     const Piece& piece = pieces_[i];
-    const V3 d = sub(piece.b, piece.a);
+    const Vec3d d = sub(piece.b, piece.a);
     const double dd = dot(d, d);
     const double t = dd > 0 ? std::clamp(dot(sub(p, piece.a), d) / dd, 0.0, 1.0) : 0.0;
-    return {length(sub(p, lerp(piece.a, piece.b, t))), t};
+    return {norm(sub(p, lerp(piece.a, piece.b, t))), t};
   }
 
-  std::vector<std::pair<V3, V3>> segments_;
+  std::vector<std::pair<Vec3d, Vec3d>> segments_;
   std::vector<Piece> pieces_;
   double half_piece_ = 0;
   Adaptor adaptor_;
   std::unique_ptr<Tree> tree_;
 };
 
-std::vector<std::pair<V3, V3>> to_pairs(const std::vector<LineSegment>& segments) {
-  std::vector<std::pair<V3, V3>> pairs;
+std::vector<std::pair<Vec3d, Vec3d>> to_pairs(const std::vector<LineSegment>& segments) {
+  std::vector<std::pair<Vec3d, Vec3d>> pairs;
   pairs.reserve(segments.size());
   for (const auto& s : segments) pairs.emplace_back(to_d(s.a), to_d(s.b));
   return pairs;
 }
 
-std::vector<std::pair<V3, V3>> edges_of(const LineMesh& lines) {
-  std::vector<std::pair<V3, V3>> pairs;
+std::vector<std::pair<Vec3d, Vec3d>> edges_of(const LineMesh& lines) {
+  std::vector<std::pair<Vec3d, Vec3d>> pairs;
   pairs.reserve(lines.n_edges());
   for (auto e : lines.edges()) {
     const auto h = lines.halfedge_handle(e, 0);
@@ -251,7 +241,7 @@ Score score_points(const std::vector<Vec3>& flagged, const std::vector<LineSegme
   const double step = tau / 10;
   const SegmentIndex truth_index(to_pairs(truth), step);
   // The flagged points as zero-length segments, so the same exact index serves recall.
-  std::vector<std::pair<V3, V3>> points;
+  std::vector<std::pair<Vec3d, Vec3d>> points;
   points.reserve(flagged.size());
   for (const Vec3& p : flagged) points.emplace_back(to_d(p), to_d(p));
   const SegmentIndex point_index(points, step);
@@ -308,13 +298,13 @@ std::size_t closed_loops_recovered(const LineMesh& lines,
 
   for (const auto& curve : closed_curves) {
     if (curve.size() < 3 || !(curve.front() == curve.back())) continue;  // not closed
-    std::vector<std::pair<V3, V3>> pieces;
+    std::vector<std::pair<Vec3d, Vec3d>> pieces;
     std::vector<double> start;  // arc length at the start of each curve segment
     double total = 0;
     for (std::size_t i = 1; i < curve.size(); ++i) {
       pieces.emplace_back(to_d(curve[i - 1]), to_d(curve[i]));
       start.push_back(total);
-      total += length(sub(pieces.back().second, pieces.back().first));
+      total += norm(sub(pieces.back().second, pieces.back().first));
     }
     if (!(total > 0)) continue;
 
@@ -336,7 +326,7 @@ std::size_t closed_loops_recovered(const LineMesh& lines,
         const auto near = curve_index.nearest(to_d(lines.point(LineMesh::VertexHandle(int(v)))),
                                               scratch);
         const auto& seg = pieces[near.segment];
-        position[v] = start[near.segment] + near.t * length(sub(seg.second, seg.first));
+        position[v] = start[near.segment] + near.t * norm(sub(seg.second, seg.first));
       }
       return position[v];
     };
@@ -345,11 +335,11 @@ std::size_t closed_loops_recovered(const LineMesh& lines,
       const auto h = lines.halfedge_handle(e, 0);
       const auto a = static_cast<Index>(lines.from_vertex_handle(h).idx());
       const auto b = static_cast<Index>(lines.to_vertex_handle(h).idx());
-      const V3 pa = to_d(lines.point(lines.from_vertex_handle(h)));
-      const V3 pb = to_d(lines.point(lines.to_vertex_handle(h)));
+      const Vec3d pa = to_d(lines.point(lines.from_vertex_handle(h)));
+      const Vec3d pb = to_d(lines.point(lines.to_vertex_handle(h)));
       bool near = curve_index.within(pa, tau, scratch) && curve_index.within(pb, tau, scratch);
       if (near)
-        split(pa, pb, step, [&](const V3& x, const V3& y, std::size_t, std::size_t) {
+        split(pa, pb, step, [&](const Vec3d& x, const Vec3d& y, std::size_t, std::size_t) {
           near = near && curve_index.within(lerp(x, y, 0.5), tau, scratch);
         });
       if (!near) continue;

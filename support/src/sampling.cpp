@@ -3,6 +3,7 @@
 
 #include "featurelines/errors.h"
 #include "internal/splitmix64.h"
+#include "vec3d.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -16,17 +17,6 @@
 
 namespace featurelines::tools {
 namespace {
-
-struct Vec3d {
-  double x = 0, y = 0, z = 0;
-};
-Vec3d to_d(const Vec3& p) { return {p[0], p[1], p[2]}; }
-Vec3d sub(const Vec3d& a, const Vec3d& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3d cross(const Vec3d& a, const Vec3d& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(const Vec3d& a, const Vec3d& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-double norm(const Vec3d& a) { return std::sqrt(dot(a, a)); }
 
 // Twice the area vector of a triangle (its unnormalised normal).
 Vec3d area_vector(const TriangleMesh& mesh, const std::array<Index, 3>& t) {
