@@ -253,13 +253,10 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-/// A colour per segment id, stable across runs: splitmix64 of the id, kept light so the
-/// black feature candidates stand out.
+/// A colour per segment id, stable across runs (segment_hash), kept light so the black
+/// feature candidates stand out.
 featurelines::Rgb segment_color(featurelines::Index segment) {
-  std::uint64_t z = (static_cast<std::uint64_t>(segment) + 1) * 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
+  const std::uint64_t z = featurelines::segment_hash(segment);
   return {static_cast<std::uint8_t>(80 + (z & 0xff) % 176),
           static_cast<std::uint8_t>(80 + ((z >> 8) & 0xff) % 176),
           static_cast<std::uint8_t>(80 + ((z >> 16) & 0xff) % 176)};

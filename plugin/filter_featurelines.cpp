@@ -10,6 +10,7 @@
 #include "filter_definition.h"
 
 #include <featurelines/errors.h>
+#include <featurelines/io.h>
 #include <featurelines/parameter_table.h>
 #include <featurelines/pipeline.h>
 
@@ -49,14 +50,11 @@ vcg::Color4b lineColor(float crease_angle_degrees) {
   return vcg::Color4b(255, static_cast<unsigned char>(230.0f - 160.0f * t), 0, 255);
 }
 
-// A deterministic pastel-to-saturated colour per segment id: a hash of the id (so
-// neighbouring ids, which are often neighbouring segments, get unrelated colours) mapped
-// to hue 100..300 degrees, saturation 0.35..0.75 and value 0.80..1.00.
+// A deterministic pastel-to-saturated colour per segment id: the library's hash of the id
+// (so neighbouring ids, which are often neighbouring segments, get unrelated colours)
+// mapped to hue 100..300 degrees, saturation 0.35..0.75 and value 0.80..1.00.
 vcg::Color4b largeSegmentColor(featurelines::Index segment) {
-  std::uint64_t h = segment + 0x9E3779B97F4A7C15ull;  // splitmix64 finaliser
-  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
-  h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
-  h ^= h >> 31;
+  const std::uint64_t h = featurelines::segment_hash(segment);
   const double hue = 100.0 + 200.0 * double(h & 0xFFFF) / 65536.0;
   const double sat = 0.35 + 0.40 * double((h >> 16) & 0xFF) / 255.0;
   const double val = 0.80 + 0.20 * double((h >> 24) & 0xFF) / 255.0;

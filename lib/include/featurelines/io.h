@@ -62,6 +62,12 @@ void write_point_cloud_ply(const std::string& path, const std::vector<Vec3>& poi
 /// An 8-bit colour, red green blue.
 using Rgb = std::array<std::uint8_t, 3>;
 
+/// A hash of a segment id, for colouring a picture of the segmentation: splitmix64's output
+/// number segment + 1 from the seed 0, so that neighbouring ids (often neighbouring
+/// segments) get unrelated colours, the same on every platform. The program's
+/// --segments-ply and the MeshLab filter map it each to their own palette.
+std::uint64_t segment_hash(Index segment);
+
 /// Writes points with a colour each (float x y z, uchar red green blue) as a binary
 /// little-endian PLY, e.g. the segmentation for a picture.
 /// \throw IoError if the file cannot be written; InvalidInput if the sizes differ.

@@ -8,6 +8,8 @@
 
 #include "io/readers/readers.h"
 
+#include "internal/splitmix64.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -105,6 +107,10 @@ void write_point_cloud_ply(const std::string& path, const std::vector<Vec3>& poi
       for (int d = 0; d < 3; ++d) append_float_le(out, (*normals)[i][d], swap);
   }
   write_file(path, out);
+}
+
+std::uint64_t segment_hash(Index segment) {
+  return detail::splitmix64_mix((std::uint64_t(segment) + 1) * detail::kSplitMixGamma);
 }
 
 void write_colored_point_cloud_ply(const std::string& path, const std::vector<Vec3>& points,
