@@ -1,6 +1,7 @@
 // The library's private layer (lib/src/internal/): the geometry helpers' documented values,
 // splitmix64 against its reference output, the per-block gather (the same result for any
-// thread count), the ring walk's order, Morton keys and the stable radix sort.
+// thread count), the ring walk's order and its one-ring step, Morton keys, grid cells and
+// the stable radix sort.
 #include <catch2/catch.hpp>
 
 #include "featurelines/types.h"
@@ -91,6 +92,22 @@ TEST_CASE("walk_rings visits ring by ring, each vertex once, in list order") {
   CHECK(walk(5) == std::vector<Index>{1, 3, 0, 4});
 }
 
+TEST_CASE("next_ring gives each neighbour with the vertex it is reached from") {
+  // The same path with its chord; from 2, joins(v, u) sees every (v, u) of the ring in
+  // list order, the rejected ones too, and only the accepted u form the next ring.
+  const std::vector<std::vector<Index>> adjacency = {{1}, {0, 2, 3}, {1, 3}, {2, 1, 4}, {3}};
+  std::vector<Index> frontier{1, 3}, next;
+  std::vector<Edge> offered;
+  detail::next_ring(
+      frontier, next, [&](Index v) -> const std::vector<Index>& { return adjacency[v]; },
+      [&](Index v, Index u) {
+        offered.emplace_back(v, u);
+        return u == 0 || u == 4;
+      });
+  CHECK(offered == std::vector<Edge>{{1, 0}, {1, 2}, {1, 3}, {3, 2}, {3, 1}, {3, 4}});
+  CHECK(frontier == std::vector<Index>{0, 4});
+}
+
 TEST_CASE("Morton keys interleave the bits; the radix sort is stable") {
   CHECK(detail::morton(1, 0, 0) == 1);
   CHECK(detail::morton(0, 1, 0) == 2);
@@ -109,4 +126,16 @@ TEST_CASE("Morton keys interleave the bits; the radix sort is stable") {
     REQUIRE(keys[i - 1].key <= keys[i].key);
     if (keys[i - 1].key == keys[i].key) REQUIRE(keys[i - 1].index < keys[i].index);
   }
+}
+
+TEST_CASE("cell_key floors each axis to its cell and clamps to the grid") {
+  const double lo[3] = {-1, 0, 2};
+  const auto per_half = [](double x) { return x * 2; };  // cells of edge 0.5
+  // (0.3, 1.74, 2.2): offsets 1.3, 1.74, 0.2 -> cells 2, 3, 0.
+  CHECK(detail::cell_key(Vec3(0.3f, 1.74f, 2.2f), lo, 7, per_half) == detail::morton(2, 3, 0));
+  // Below the low corner: cell 0; beyond the last cell: the last, 7.
+  CHECK(detail::cell_key(Vec3(-5, 100, 2), lo, 7, per_half) == detail::morton(0, 7, 0));
+  // A quotient gives the same cells where both are exact.
+  CHECK(detail::cell_key(Vec3(0.3f, 1.74f, 2.2f), lo, 7, [](double x) { return x / 0.5; }) ==
+        detail::morton(2, 3, 0));
 }

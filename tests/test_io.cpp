@@ -189,3 +189,10 @@ TEST_CASE("io: the obj writer's exact text for a tiny mesh: one l per polyline")
     CHECK(read_bytes(dir.file("empty.obj")).empty());
   }
 }
+
+TEST_CASE("io: segment_hash is splitmix64's output number id + 1, so colours are stable") {
+  // Seed 0: the first outputs of Vigna's splitmix64.c.
+  CHECK(segment_hash(0) == 0xE220A8397B1DCDAFull);
+  CHECK(segment_hash(1) == 0x6E789E6AA1B965F4ull);
+  CHECK(segment_hash(2) == 0x06C45D188009454Full);
+}
