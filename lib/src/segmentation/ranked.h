@@ -21,6 +21,10 @@ IndexLists neighbors_across_scan_lines_ranked(const std::vector<Vec3>& points,
                                               const std::vector<char>* excluded,
                                               std::size_t* changed = nullptr);
 
+/// The same, in place (no copy of the lists); returns the number of lists rewritten.
+std::size_t complete_across_scan_lines(const std::vector<Vec3>& points, IndexLists& k_neighbors,
+                                       const Index* rank, const std::vector<char>* excluded);
+
 /// one_ring_neighborhoods, each list sorted by rank instead of by index. `on_hull`, if
 /// given, receives per point whether it lies on the hull of its projected neighbours (its
 /// Voronoi cell reaches beyond twice the farthest one).

@@ -10,6 +10,7 @@
 #include "featurelines/segmentation.h"
 
 #include "internal/geometry.h"
+#include "internal/index_checks.h"
 #include "internal/knn_tree.h"
 #include "internal/large_buffers.h"
 #include "internal/local_pca.h"
@@ -52,6 +53,19 @@ struct LineAxes {
   Eigen::Vector3d centroid, direction;
   double off_line = 0;  ///< distance from the line beyond which a point is off it
 };
+
+/// Whether the neighbours lie along one line: the spread ratio alone (no eigenvectors, no
+/// distances; every point takes this test).
+bool along_one_line(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
+  if (neighbors.size() < 3) return false;
+  detail::CovarianceAccumulator acc(points[i]);
+  acc.add(points[i]);
+  for (Index q : neighbors) acc.add(points[q]);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(acc.covariance(), Eigen::EigenvaluesOnly);
+  const double largest = eigen.eigenvalues()[2];
+  return largest > 0 && std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest) < kLineSpread;
+}
 
 LineAxes line_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
   LineAxes line;
@@ -171,17 +185,28 @@ IndexLists detail::neighbors_across_scan_lines_ranked(const std::vector<Vec3>& p
                                                       const Index* rank,
                                                       const std::vector<char>* excluded,
                                                       std::size_t* changed) {
+  IndexLists result = k_neighbors;
+  const std::size_t count = complete_across_scan_lines(points, result, rank, excluded);
+  if (changed) *changed = count;
+  return result;
+}
+
+std::size_t detail::complete_across_scan_lines(const std::vector<Vec3>& points,
+                                               IndexLists& k_neighbors, const Index* rank,
+                                               const std::vector<char>* excluded) {
   const std::size_t n = points.size();
   if (k_neighbors.size() != n)
     throw InvalidInput("neighbors_across_scan_lines: one neighbour list per point is needed");
   if (excluded && excluded->size() != n)
     throw InvalidInput("neighbors_across_scan_lines: one exclusion flag per point is needed");
-  for (Index q : k_neighbors.items)
-    if (q >= n)
-      throw InvalidInput("a neighbour list refers to point " + std::to_string(q) +
-                         " of a cloud of " + std::to_string(n) + " points");
-  IndexLists result = k_neighbors;
-  if (changed) *changed = 0;
+  if (!detail::all_below(k_neighbors.items, n))
+    for (Index q : k_neighbors.items)
+      if (q >= n)
+        throw InvalidInput("a neighbour list refers to point " + std::to_string(q) +
+                           " of a cloud of " + std::to_string(n) + " points");
+  IndexLists& result = k_neighbors;  // rewritten in place; a list is read before it is
+                                     // rewritten, and only once
+  std::size_t changed = 0;
 
   // The points whose neighbours lie along a line, in index order.
   std::vector<char> on_line = detail::large_vector<char>(n, 0);
@@ -191,7 +216,7 @@ IndexLists detail::neighbors_across_scan_lines_ranked(const std::vector<Vec3>& p
   for (std::int64_t i = 0; i < count; ++i) {
     if (excluded && (*excluded)[std::size_t(i)]) continue;
     on_line[std::size_t(i)] =
-        line_of(points, Index(i), k_neighbors[std::size_t(i)]).on_line ? 1 : 0;
+        along_one_line(points, Index(i), k_neighbors[std::size_t(i)]) ? 1 : 0;
   }
   std::vector<Index> queries;
   for (std::size_t i = 0; i < n; ++i)
@@ -199,7 +224,7 @@ IndexLists detail::neighbors_across_scan_lines_ranked(const std::vector<Vec3>& p
       queries.push_back(Index(i));
       longest = std::max(longest, k_neighbors[i].size());
     }
-  if (queries.empty()) return result;
+  if (queries.empty()) return 0;
 
   for (std::size_t factor : {kFirstCandidates, kSecondCandidates}) {
     const std::size_t kk = std::min(n - 1, factor * longest);
@@ -225,13 +250,13 @@ IndexLists detail::neighbors_across_scan_lines_ranked(const std::vector<Vec3>& p
     }
     std::vector<Index> remaining;
     for (std::size_t s = 0; s < queries.size(); ++s) {
-      if (found[s] && changed) ++*changed;
+      if (found[s]) ++changed;
       if (!found[s]) remaining.push_back(queries[s]);
     }
     queries.swap(remaining);
     if (queries.empty() || kk == n - 1) break;
   }
-  return result;
+  return changed;
 }
 
 }  // namespace featurelines

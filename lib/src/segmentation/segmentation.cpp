@@ -265,9 +265,8 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       result.noise_level = median_residual(sorted, k_neighbors, position.data());
     if (parameters.adapt_to_scan_lines) {
       // Ours: where the neighbours are one scan line, half of them come from the next ones.
-      k_neighbors = detail::neighbors_across_scan_lines_ranked(
-          sorted, k_neighbors, order.data(), sorted_outlier.empty() ? nullptr : &sorted_outlier,
-          &result.across_scan_line_count);
+      result.across_scan_line_count = detail::complete_across_scan_lines(
+          sorted, k_neighbors, order.data(), sorted_outlier.empty() ? nullptr : &sorted_outlier);
     }
     report(0.40, "1-rings");
     std::vector<char> sorted_hull;
@@ -301,7 +300,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
               detail::k_nearest_neighbors_ranked(sorted, result.normals_neighbors, order.data());
           if (result.outlier_count > 0) wide = without_outliers(wide, sorted_outlier);
           if (parameters.adapt_to_scan_lines)
-            wide = detail::neighbors_across_scan_lines_ranked(
+            detail::complete_across_scan_lines(
                 sorted, wide, order.data(), sorted_outlier.empty() ? nullptr : &sorted_outlier);
           sorted_normals = estimate_normals(sorted, wide);
         } else {
