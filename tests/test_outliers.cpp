@@ -44,6 +44,18 @@ TEST_CASE("outliers: stray points above the surface and far from it are found, t
   for (std::size_t i = 0; i < first; ++i) CHECK(outlier[i] == 0);
 }
 
+TEST_CASE("outliers: the same points at any neighbourhood size, small or large") {
+  // k / 4 picks the lower quartile's rank: a branch-free path up to rank 7, a sort beyond.
+  std::vector<Vec3> points;
+  const std::size_t first = plane_with_strays(points, 1.0, Vec3(0, 0, 0));
+  for (int k : {8, 15, 31, 32, 48}) {
+    INFO("k = " << k);
+    const std::vector<char> outlier = find_outliers(points, k_nearest_neighbors(points, k));
+    for (std::size_t i = first; i < points.size(); ++i) CHECK(outlier[i] == 1);
+    for (std::size_t i = 0; i < first; ++i) CHECK(outlier[i] == 0);
+  }
+}
+
 TEST_CASE("outliers: the test is scale-free and moves with the cloud") {
   std::vector<Vec3> a, b;
   plane_with_strays(a, 1.0, Vec3(0, 0, 0));

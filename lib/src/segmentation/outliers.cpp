@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace featurelines {
@@ -17,6 +18,9 @@ namespace {
 /// Points whose spread is below this factor times the neighbours' lower quartile skip
 /// the plane test.
 constexpr double kPlaneTestSpread = 1.15;
+/// Relative margin of the plane test's bound (see find_outliers), far above the rounding
+/// of a dot product in double (1e-16).
+constexpr double kBoundMargin = 1e-9;
 
 /// The value std::nth_element would put at `values[kth]`, by insertion into a sorted
 /// prefix of kth + 1 values: for the few values of one neighbourhood this is several
@@ -37,6 +41,45 @@ float kth_smallest(std::vector<float>& values, std::size_t kth) {
     values[j] = v;
   }
   return values[kth];
+}
+
+/// The same value, the M-th smallest of spread[j] over the list, for small M (the lower
+/// quartile of k = 15 neighbours is the 4th): every value passes through the M smallest
+/// so far, kept sorted in registers by min and max, without a branch (which values
+/// enter is unpredictable).
+template <std::size_t M>
+float mth_smallest(const std::vector<float>& spread, IndexRange list) {
+  float lowest[M];
+  for (std::size_t j = 0; j < M; ++j) lowest[j] = std::numeric_limits<float>::infinity();
+  for (Index q : list) {
+    float v = spread[q];
+    for (std::size_t j = 0; j < M; ++j) {
+      const float low = std::min(lowest[j], v);
+      v = std::max(lowest[j], v);
+      lowest[j] = low;
+    }
+  }
+  return lowest[M - 1];
+}
+
+/// The lower quartile of spread over the list: the value at index size / 4 in sorted
+/// order.
+float lower_quartile(const std::vector<float>& spread, IndexRange list,
+                     std::vector<float>& scratch) {
+  switch (list.size() / 4) {
+    case 0: return mth_smallest<1>(spread, list);
+    case 1: return mth_smallest<2>(spread, list);
+    case 2: return mth_smallest<3>(spread, list);
+    case 3: return mth_smallest<4>(spread, list);
+    case 4: return mth_smallest<5>(spread, list);
+    case 5: return mth_smallest<6>(spread, list);
+    case 6: return mth_smallest<7>(spread, list);
+    case 7: return mth_smallest<8>(spread, list);
+    default: break;
+  }
+  scratch.clear();
+  for (Index q : list) scratch.push_back(spread[q]);
+  return kth_smallest(scratch, scratch.size() / 4);
 }
 }  // namespace
 
@@ -71,11 +114,9 @@ std::vector<char> find_outliers(const std::vector<Vec3>& points, const IndexList
     for (std::int64_t i = 0; i < count; ++i) {
       const IndexRange nb = k_neighbors[std::size_t(i)];
       if (nb.empty()) continue;
-      around.clear();
-      for (Index j : nb) around.push_back(spread[j]);
       // The lower quartile: a stray point with a few surface points among its neighbours
       // compares itself with them, not with other stray points.
-      const double local = kth_smallest(around, around.size() / 4);
+      const double local = lower_quartile(spread, nb, around);
       const double s = spread[std::size_t(i)];
       if (s > parameters.local_ratio * local || s > parameters.global_ratio * global) {
         outlier[std::size_t(i)] = 1;
@@ -87,15 +128,18 @@ std::vector<char> find_outliers(const std::vector<Vec3>& points, const IndexList
       // theirs; the plane fit (the costly part) runs only where that shows.
       if (s <= kPlaneTestSpread * local) continue;
       const Vec3& p = points[std::size_t(i)];
-      detail::CovarianceAccumulator acc(p);
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-      for (Index j : nb) {
-        acc.add(points[j]);
+      for (Index j : nb)
         for (int d = 0; d < 3; ++d) centroid[d] += double(points[j][d]) - double(p[d]);
-      }
       centroid /= double(nb.size());
+      // The distance to the plane is at most the distance to the centroid, which lies in
+      // the plane: within the limit (with a margin far above rounding) no fit is needed.
+      const double limit = parameters.plane_ratio * local;
+      if (centroid.norm() < (1 - kBoundMargin) * limit) continue;
+      detail::CovarianceAccumulator acc(p);
+      for (Index j : nb) acc.add(points[j]);
       const detail::PrincipalAxes axes = detail::principal_axes(acc.covariance());
-      outlier[std::size_t(i)] = std::abs(axes.axis[0].dot(centroid)) > parameters.plane_ratio * local;
+      outlier[std::size_t(i)] = std::abs(axes.axis[0].dot(centroid)) > limit;
     }
   }
   return outlier;
