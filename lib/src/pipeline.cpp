@@ -164,7 +164,7 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
 
   graph = grow_and_connect(std::move(graph), g_all, large_neighbors, gp.max_new_edge_factor);
   // Ours (issue 12): no edge across empty space, from here on (empty_space.h).
-  const std::vector<double> spacing_of_point = point_spacing(points, step1.one_rings);
+  const std::vector<double>& spacing_of_point = step1.point_spacing;
   const std::vector<double> spacing_of_segment =
       segment_spacing(spacing_of_point, step1.segmentation);
   LongEdgeParameters long_edges;

@@ -14,9 +14,7 @@
 
 namespace featurelines {
 
-/// Per point: the local sample spacing, the mean distance to its 1-ring neighbours
-/// (0 for a point without a 1-ring: an outlier set aside).
-std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings);
+// The local spacing of each point, point_spacing(), comes from step 1 (segmentation.h).
 
 /// Per segment: the mean point spacing of its points that have one.
 std::vector<double> segment_spacing(const std::vector<double>& point_spacing,

@@ -83,6 +83,10 @@ IndexLists one_ring_neighborhoods(const std::vector<Vec3>& points,
 std::vector<Vec3> estimate_normals(const std::vector<Vec3>& points,
                                    const IndexLists& neighborhoods);
 
+/// Per point: the local sample spacing, the mean distance to its 1-ring neighbours
+/// (0 for a point without a 1-ring: an outlier set aside).
+std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings);
+
 /// The noise of the cloud as the median, over every 16th point, of the RMS distance of its k
 /// nearest neighbours to their least-squares plane, divided by their mean distance to it.
 /// Near 0 on clean samples of smooth or flat parts; about 0.06 at a noise of 0.1% of the
@@ -117,6 +121,9 @@ struct FirstOrderSegmentation {
   /// their plane (its Voronoi cell in the 1-ring construction is unbounded): a point on
   /// the border of the sampled region (data_borders.h). Outliers are never on it.
   std::vector<char> on_hull;
+  /// Per input point, point_spacing() of its 1-ring (what the later steps measure lengths
+  /// in, empty_space.h), computed here where the 1-rings lie in a cache-friendly order.
+  std::vector<double> point_spacing;
   /// Median spread ratio of the k nearest neighbours (1: even; small: scan lines).
   double spread_ratio = 1.0;
   /// The k of the neighbourhoods used (2k on scan lines, see adapt_to_scan_lines).

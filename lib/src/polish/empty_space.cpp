@@ -3,7 +3,6 @@
 
 #include "featurelines/errors.h"
 
-#include "internal/parallel.h"
 
 #include <nanoflann.hpp>
 
@@ -13,23 +12,6 @@
 #include <stdexcept>
 
 namespace featurelines {
-
-std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings) {
-  const std::size_t n = points.size();
-  if (one_rings.size() != n) throw InvalidInput("point_spacing: one 1-ring per point is needed");
-  std::vector<double> spacing(n, 0.0);
-  const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t j = 0; j < count; ++j) {
-    const std::size_t i = std::size_t(j);
-    const IndexRange ring = one_rings[i];
-    if (ring.empty()) continue;
-    double d = 0;
-    for (Index q : ring) d += (points[q] - points[i]).norm();
-    spacing[i] = d / double(ring.size());
-  }
-  return spacing;
-}
 
 std::vector<double> segment_spacing(const std::vector<double>& point_spacing,
                                     const Segmentation& segmentation) {

@@ -197,6 +197,23 @@ double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k
   return median_residual(points, k_neighbors, nullptr);
 }
 
+std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings) {
+  const std::size_t n = points.size();
+  if (one_rings.size() != n) throw InvalidInput("point_spacing: one 1-ring per point is needed");
+  std::vector<double> spacing = detail::large_vector<double>(n, 0.0);
+  const std::int64_t count = std::int64_t(n);
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+  for (std::int64_t j = 0; j < count; ++j) {
+    const std::size_t i = std::size_t(j);
+    const IndexRange ring = one_rings[i];
+    if (ring.empty()) continue;
+    double d = 0;
+    for (Index q : ring) d += (points[q] - points[i]).norm();
+    spacing[i] = d / double(ring.size());
+  }
+  return spacing;
+}
+
 FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
                                            const SegmentationParameters& parameters,
                                            const std::vector<Vec3>* input_normals,
@@ -304,6 +321,14 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
         throw InvalidInput("unknown normal estimation variant " +
                            std::to_string(int(parameters.normals)));
     }
+  }
+  {
+    // In storage order the 1-rings' points are near each other in memory.
+    const std::vector<double> sorted_spacing = point_spacing(sorted, sorted_rings);
+    result.point_spacing = detail::large_vector<double>(n, 0.0);
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+    for (std::int64_t i = 0; i < count; ++i)
+      result.point_spacing[std::size_t(i)] = sorted_spacing[position[std::size_t(i)]];
   }
   std::vector<Vec3>().swap(sorted);
 
