@@ -124,8 +124,19 @@ namespace {
 /// a small part of step 1.
 constexpr std::size_t kNoiseSampleStride = 16;
 
-/// The residual of point i (see estimate_noise_level); negative when it has none.
-double plane_residual(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
+/// The shape of one sample point's neighbourhood, from the PCA of the point and its
+/// neighbours; a negative value where it has none.
+struct SampleShape {
+  /// RMS distance to the plane over the mean neighbour distance (estimate_noise_level).
+  double residual = -1;
+  /// sqrt(middle / largest eigenvalue): near 1 for an even disc, near 0 for neighbours
+  /// along one scan line (adapt_to_scan_lines).
+  double spread_ratio = -1;
+};
+
+SampleShape shape_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
+  SampleShape shape;
+  if (neighbors.empty()) return shape;
   detail::CovarianceAccumulator accumulator(points[i]);
   accumulator.add(points[i]);
   double distance = 0;
@@ -133,60 +144,52 @@ double plane_residual(const std::vector<Vec3>& points, Index i, IndexRange neigh
     accumulator.add(points[j]);
     distance += (points[j] - points[i]).norm();
   }
-  if (neighbors.empty() || distance == 0) return -1;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(accumulator.covariance(), Eigen::EigenvaluesOnly);
   const double mean_distance = distance / double(neighbors.size());
-  return std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) / mean_distance;
+  if (distance != 0)
+    shape.residual = std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) / mean_distance;
+  const double largest = eigen.eigenvalues()[2];
+  if (neighbors.size() >= 3 && largest > 0)
+    shape.spread_ratio = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest);
+  return shape;
 }
 
-/// The median residual over the sample points (input indices 0, 16, 32, ...), read where
-/// the points are stored: input point i at position[i] (null: the identity). The value
-/// does not depend on the storage order nor on the thread count.
-double median_residual(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
-                       const Index* position) {
+/// The median of the values >= 0 (`none` if there is none).
+double median_of_known(std::vector<double>& values, double none) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return v < 0; }),
+               values.end());
+  if (values.empty()) return none;
+  auto middle = values.begin() + values.size() / 2;
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+struct CloudShape {
+  double noise_level = 0;   ///< median residual (0 without any)
+  double spread_ratio = 1;  ///< median spread ratio (1 without any)
+};
+
+/// The medians of the sample points' shapes (input indices 0, 16, 32, ...), read where
+/// the points are stored: input point i at position[i] (null: the identity). The values
+/// do not depend on the storage order nor on the thread count.
+
+CloudShape median_shape(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
+                        const Index* position) {
   const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
-  std::vector<double> residual(samples);
+  std::vector<double> residual(samples), ratio(samples);
 #pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::parallel_minimum() / 16)
   for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
     const std::size_t input = std::size_t(s) * kNoiseSampleStride;
     const Index at = position ? position[input] : Index(input);
-    residual[std::size_t(s)] = plane_residual(points, at, k_neighbors[at]);
+    const SampleShape shape = shape_of(points, at, k_neighbors[at]);
+    residual[std::size_t(s)] = shape.residual;
+    ratio[std::size_t(s)] = shape.spread_ratio;
   }
-  residual.erase(std::remove_if(residual.begin(), residual.end(), [](double r) { return r < 0; }),
-                 residual.end());
-  if (residual.empty()) return 0.0;
-  auto middle = residual.begin() + residual.size() / 2;
-  std::nth_element(residual.begin(), middle, residual.end());
-  return *middle;
-}
-
-/// How evenly the k nearest neighbours spread around a point in its tangent plane: the
-/// square root of the middle over the largest eigenvalue of their covariance (1 for an
-/// even disc, near 0 for neighbours along one scan line), the median over the same sample
-/// points as the noise level.
-double median_spread_ratio(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
-                           const Index* position) {
-  const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
-  std::vector<double> ratio(samples, -1.0);
-#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::parallel_minimum() / 16)
-  for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
-    const std::size_t input = std::size_t(s) * kNoiseSampleStride;
-    const Index at = position ? position[input] : Index(input);
-    if (k_neighbors[at].size() < 3) continue;
-    detail::CovarianceAccumulator accumulator(points[at]);
-    accumulator.add(points[at]);
-    for (Index j : k_neighbors[at]) accumulator.add(points[j]);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-    eigen.computeDirect(accumulator.covariance(), Eigen::EigenvaluesOnly);
-    const double largest = eigen.eigenvalues()[2];
-    if (largest > 0) ratio[std::size_t(s)] = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest);
-  }
-  ratio.erase(std::remove_if(ratio.begin(), ratio.end(), [](double r) { return r < 0; }), ratio.end());
-  if (ratio.empty()) return 1.0;
-  auto middle = ratio.begin() + ratio.size() / 2;
-  std::nth_element(ratio.begin(), middle, ratio.end());
-  return *middle;
+  CloudShape cloud;
+  cloud.noise_level = median_of_known(residual, 0.0);
+  cloud.spread_ratio = median_of_known(ratio, 1.0);
+  return cloud;
 }
 
 }  // namespace
@@ -194,7 +197,7 @@ double median_spread_ratio(const std::vector<Vec3>& points, const IndexLists& k_
 double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k_neighbors) {
   if (k_neighbors.size() != points.size())
     throw InvalidInput("estimate_noise_level: one neighbour list per point is needed");
-  return median_residual(points, k_neighbors, nullptr);
+  return median_shape(points, k_neighbors, nullptr).noise_level;
 }
 
 std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings) {
@@ -252,7 +255,10 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     report(0.05, "k nearest neighbours");
     IndexLists k_neighbors =
         detail::k_nearest_neighbors_ranked(sorted, parameters.k, order.data());
-    result.spread_ratio = median_spread_ratio(sorted, k_neighbors, position.data());
+    // The noise level and the spread ratio come from the same sample neighbourhoods.
+    const CloudShape shape = median_shape(sorted, k_neighbors, position.data());
+    result.spread_ratio = shape.spread_ratio;
+    bool lists_changed = false;  // the noise level is measured on the final lists
     result.k_used = parameters.k;
     if (parameters.adapt_to_scan_lines && result.spread_ratio < parameters.min_spread_ratio) {
       // Ours: on scan stripes the k nearest neighbours line up along one line, their plane
@@ -261,6 +267,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       result.k_used = 2 * parameters.k;
       if (points.size() > std::size_t(result.k_used)) {
         k_neighbors = detail::k_nearest_neighbors_ranked(sorted, result.k_used, order.data());
+        lists_changed = true;
       } else {
         result.k_used = parameters.k;
       }
@@ -272,7 +279,10 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       outliers.local_ratio = parameters.outlier_ratio;
       sorted_outlier = find_outliers(sorted, k_neighbors, outliers);
       for (char o : sorted_outlier) result.outlier_count += o ? 1 : 0;
-      if (result.outlier_count > 0) k_neighbors = without_outliers(k_neighbors, sorted_outlier);
+      if (result.outlier_count > 0) {
+        k_neighbors = without_outliers(k_neighbors, sorted_outlier);
+        lists_changed = true;
+      }
       result.is_outlier.resize(n);
       for (std::size_t i = 0; i < n; ++i) result.is_outlier[order[i]] = sorted_outlier[i];
     }
@@ -288,7 +298,9 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       // the k nearest neighbours average the noise out (measured: bench/results/quality.md).
       // The estimate of the input order (the same sample points, the same list order),
       // read in storage order.
-      result.noise_level = median_residual(sorted, k_neighbors, position.data());
+      result.noise_level = lists_changed
+                               ? median_shape(sorted, k_neighbors, position.data()).noise_level
+                               : shape.noise_level;
       result.normals_used = result.noise_level > parameters.noise_threshold
                                 ? NormalEstimation::knn_pca
                                 : NormalEstimation::one_ring_pca;
