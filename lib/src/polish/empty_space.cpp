@@ -3,6 +3,8 @@
 
 #include "featurelines/errors.h"
 
+#include "internal/block_gather.h"
+
 
 #include <nanoflann.hpp>
 
@@ -102,16 +104,20 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
           for (int z = from[2]; z <= to[2]; ++z)
             marked[(std::size_t(x) * dims[1] + y) * dims[2] + z] = 1;
     }
-    for (Index i = 0; i < Index(points.size()); ++i) {
-      if (!(point_spacing[i] > 0)) continue;
-      const Vec3& p = points[i];
-      if (p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1] || p[2] < lo[2] ||
-          p[2] > hi[2])
-        continue;
-      if (marked[(std::size_t(cell_of(p[0], 0)) * dims[1] + cell_of(p[1], 1)) * dims[2] +
-                 cell_of(p[2], 2)])
-        surface.push_back(i);
-    }
+    // Every point is looked at (three times a run): in parallel, gathered in index order.
+    std::vector<std::vector<Index>> blocks = detail::gather_per_block<Index>(
+        points.size(), [&](std::size_t first, std::size_t last, std::vector<Index>& out) {
+          for (std::size_t i = first; i < last; ++i) {
+            const Vec3& p = points[i];
+            if (p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1] ||
+                p[2] < lo[2] || p[2] > hi[2] || !(point_spacing[i] > 0))
+              continue;
+            if (marked[(std::size_t(cell_of(p[0], 0)) * dims[1] + cell_of(p[1], 1)) * dims[2] +
+                       cell_of(p[2], 2)])
+              out.push_back(Index(i));
+          }
+        });
+    surface = detail::concatenate(blocks);
   }
   tree_ = std::make_unique<Tree>(points, std::move(surface));
 }

@@ -284,13 +284,17 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
         lists_changed = true;
       }
       result.is_outlier.resize(n);
-      for (std::size_t i = 0; i < n; ++i) result.is_outlier[order[i]] = sorted_outlier[i];
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+      for (std::int64_t i = 0; i < count; ++i)
+        result.is_outlier[order[std::size_t(i)]] = sorted_outlier[std::size_t(i)];
     }
     report(0.40, "1-rings");
     std::vector<char> sorted_hull;
     sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data(), &sorted_hull);
     result.on_hull.resize(n);
-    for (std::size_t i = 0; i < n; ++i) result.on_hull[order[i]] = sorted_hull[i];
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+    for (std::int64_t i = 0; i < count; ++i)
+      result.on_hull[order[std::size_t(i)]] = sorted_hull[std::size_t(i)];
     report(0.70, "normals");
     result.normals_used = parameters.normals;
     if (parameters.normals == NormalEstimation::automatic) {
