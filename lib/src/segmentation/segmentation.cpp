@@ -349,17 +349,21 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   std::vector<Vec3>().swap(sorted);
 
   // Back to the input order: list of input point i = the list at position[i], entries
-  // mapped to input indices (their order, by input index, is kept).
+  // mapped to input indices (their order, by input index, is kept). The lists are read in
+  // storage order and written where they go: the reads stay sequential and the scattered
+  // writes do not wait on each other, where reading at position[i] chained two misses.
   IndexLists& rings = result.one_rings;
   rings.offsets = detail::large_vector<Index>(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    rings.offsets[i + 1] = rings.offsets[i] + Index(sorted_rings[position[i]].size());
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+  for (std::int64_t s = 0; s < count; ++s)
+    rings.offsets[std::size_t(order[std::size_t(s)]) + 1] = Index(sorted_rings[std::size_t(s)].size());
+  for (std::size_t i = 0; i < n; ++i) rings.offsets[i + 1] += rings.offsets[i];
   detail::reserve_large(rings.items, sorted_rings.items.size());
   rings.items.resize(sorted_rings.items.size());
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t i = 0; i < count; ++i) {
-    Index* out = rings.items.data() + rings.offsets[std::size_t(i)];
-    for (Index q : sorted_rings[position[std::size_t(i)]]) *out++ = order[q];
+  for (std::int64_t s = 0; s < count; ++s) {
+    Index* out = rings.items.data() + rings.offsets[order[std::size_t(s)]];
+    for (Index q : sorted_rings[std::size_t(s)]) *out++ = order[q];
   }
   // The growing runs in storage order too (its rows, seeds and queue follow the input
   // order, see grow_regions_ranked), on normals in storage order.
@@ -373,8 +377,8 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     detail::reserve_large(result.normals, n);
     result.normals.resize(n);
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-    for (std::int64_t i = 0; i < count; ++i)
-      result.normals[std::size_t(i)] = sorted_normals[position[std::size_t(i)]];
+    for (std::int64_t s = 0; s < count; ++s)
+      result.normals[order[std::size_t(s)]] = sorted_normals[std::size_t(s)];
   }
   report(0.80, "region growing");
   Segmentation grown = detail::grow_regions_ranked(sorted_rings, sorted_normals, parameters,
@@ -383,9 +387,9 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   detail::reserve_large(result.segmentation.segment_of_point, n);
   result.segmentation.segment_of_point.resize(n);
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t i = 0; i < count; ++i)
-    result.segmentation.segment_of_point[std::size_t(i)] =
-        grown.segment_of_point[position[std::size_t(i)]];
+  for (std::int64_t s = 0; s < count; ++s)
+    result.segmentation.segment_of_point[order[std::size_t(s)]] =
+        grown.segment_of_point[std::size_t(s)];
   return result;
 }
 
