@@ -7,10 +7,12 @@
 #include "internal/rings.h"
 
 #include <Eigen/Dense>
+#include <omp.h>
 #include <stdexcept>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace featurelines {
@@ -76,13 +78,29 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
 
   const double min_sin = std::sin(detail::radians(parameters.min_plane_angle_degrees));
   const double min_crease_cos = std::cos(detail::radians(parameters.min_crease_angle_degrees));
-  std::vector<Index> shallow;
-  std::vector<Index> gap;  // kept in a gap of a crease: the angle measured there is not its own
-  std::vector<Index> seen(points.size(), kUnseen);
-  std::vector<Index> frontier, next;
-  std::vector<PlaneFit> fits;
-  for (Index v : graph.vertices()) {
+  // Each vertex is decided on its own (it reads the graph and writes only its own
+  // position), so the vertices are decided in parallel; the removals and marks wait for
+  // all of them and follow the vertex order.
+  const std::vector<Index> vertices = graph.vertices();
+  constexpr char kShallow = 1;  // removed: no crease there
+  // Kept in a gap of a crease: the angle measured there is not its own.
+  constexpr char kGap = 2;
+  std::vector<char> outcome(vertices.size(), 0);
+  struct Scratch {
+    std::vector<Index> seen, frontier, next;
+    std::vector<PlaneFit> fits;
+  };
+  std::vector<Scratch> per_thread(std::size_t(std::max(1, omp_get_max_threads())));
+#pragma omp parallel for schedule(dynamic, 16) if (vertices.size() > 64)
+  for (std::int64_t vi = 0; vi < std::int64_t(vertices.size()); ++vi) {
+    const Index v = vertices[std::size_t(vi)];
     if (v >= segment_count || g_all.is_large[v]) continue;
+    Scratch& scratch = per_thread[std::size_t(omp_get_thread_num())];
+    if (scratch.seen.empty()) scratch.seen.assign(points.size(), kUnseen);
+    std::vector<Index>& seen = scratch.seen;
+    std::vector<Index>& frontier = scratch.frontier;
+    std::vector<Index>& next = scratch.next;
+    std::vector<PlaneFit>& fits = scratch.fits;
     if (parameters.two_scale_crease_test && bend(v)) {
       // A bend runs along the line: a gap of one or two failing vertices in a crease (every
       // way out of it reaches, within two edges, a crease that goes on, or a clear crease
@@ -115,10 +133,10 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
         in_gap = in_gap && reaches;
       }
       if (!in_gap) {
-        shallow.push_back(v);
+        outcome[std::size_t(vi)] |= kShallow;
         continue;
       }
-      gap.push_back(v);
+      outcome[std::size_t(vi)] |= kGap;
     }
     // Breadth-first over the 1-rings from the segment's points.
     frontier.assign(members.begin() + first[v], members.begin() + first[v + 1]);
@@ -176,7 +194,7 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     if (fits[1].count < 3 || !plane_of(fits[0], n0, d0) || !plane_of(fits[1], n1, d1)) continue;
     const double c = n0.dot(n1);
     if (parameters.min_crease_angle_degrees > 0 && std::abs(c) > min_crease_cos) {
-      shallow.push_back(v);
+      outcome[std::size_t(vi)] |= kShallow;
       continue;
     }
     if (1 - c * c < min_sin * min_sin) continue;
@@ -204,10 +222,12 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     if ((y - x).squaredNorm() > limit) continue;
     graph.set_position(v, Vec3(float(y[0]), float(y[1]), float(y[2])));
   }
-  for (Index v : shallow) graph.remove_vertex(v);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    if (outcome[i] & kShallow) graph.remove_vertex(vertices[i]);
   // After the loop, so that every decision saw the measured angles: a gap vertex gets its
   // neighbours' angle (fill_unmeasured_crease_angles) instead of the disturbed measurement.
-  for (Index v : gap) angles[v] = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    if (outcome[i] & kGap) angles[vertices[i]] = std::numeric_limits<float>::quiet_NaN();
   if (crease_angles) crease_angles->swap(angles);
 }
 
