@@ -93,16 +93,19 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
       return std::min(dims[d] - 1, std::max(0, int((x - lo[d]) / cell)));
     };
     std::vector<char> marked(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2], 0);
+    std::vector<char> marked_x(static_cast<std::size_t>(dims[0]), 0);  // a marked cell in the slab
     for (const Box& box : boxes) {
       int from[3], to[3];
       for (int d = 0; d < 3; ++d) {
         from[d] = cell_of(std::min(box.a[d], box.b[d]) - box.margin, d);
         to[d] = cell_of(std::max(box.a[d], box.b[d]) + box.margin, d);
       }
-      for (int x = from[0]; x <= to[0]; ++x)
+      for (int x = from[0]; x <= to[0]; ++x) {
+        marked_x[std::size_t(x)] = 1;
         for (int y = from[1]; y <= to[1]; ++y)
           for (int z = from[2]; z <= to[2]; ++z)
             marked[(std::size_t(x) * dims[1] + y) * dims[2] + z] = 1;
+      }
     }
     // Every point is looked at (three times a run): in parallel, gathered in index order.
     std::vector<std::vector<Index>> blocks = detail::gather_per_block<Index>(
@@ -112,8 +115,9 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
             if (p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1] ||
                 p[2] < lo[2] || p[2] > hi[2] || !(point_spacing[i] > 0))
               continue;
-            if (marked[(std::size_t(cell_of(p[0], 0)) * dims[1] + cell_of(p[1], 1)) * dims[2] +
-                       cell_of(p[2], 2)])
+            const int x = cell_of(p[0], 0);
+            if (!marked_x[std::size_t(x)]) continue;  // one division for most points
+            if (marked[(std::size_t(x) * dims[1] + cell_of(p[1], 1)) * dims[2] + cell_of(p[2], 2)])
               out.push_back(Index(i));
           }
         });
