@@ -356,7 +356,8 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   rings.offsets = detail::large_vector<Index>(n + 1, 0);
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t s = 0; s < count; ++s)
-    rings.offsets[std::size_t(order[std::size_t(s)]) + 1] = Index(sorted_rings[std::size_t(s)].size());
+    rings.offsets[std::size_t(order[std::size_t(s)]) + 1] =
+        Index(sorted_rings[std::size_t(s)].size());
   for (std::size_t i = 0; i < n; ++i) rings.offsets[i + 1] += rings.offsets[i];
   detail::reserve_large(rings.items, sorted_rings.items.size());
   rings.items.resize(sorted_rings.items.size());
