@@ -516,7 +516,10 @@ TEST_CASE("segmentation: the parallel paths give the serial result, with 1 and 2
     }
   }
   omp_set_num_threads(threads_before);
+  // The spacing step 1 carries forward is that of its 1-rings in the input order.
+  REQUIRE(serial.point_spacing == point_spacing(points, serial.one_rings));
   for (const FirstOrderSegmentation& other : parallel) {
+    REQUIRE(serial.point_spacing == other.point_spacing);
     REQUIRE(serial.one_rings.offsets == other.one_rings.offsets);
     REQUIRE(serial.one_rings.items == other.one_rings.items);
     REQUIRE(same_bits(serial.normals, other.normals));
