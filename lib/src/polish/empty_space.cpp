@@ -3,7 +3,8 @@
 
 #include "featurelines/errors.h"
 
-#include "internal/parallel.h"
+#include "internal/block_gather.h"
+
 
 #include <nanoflann.hpp>
 
@@ -13,23 +14,6 @@
 #include <stdexcept>
 
 namespace featurelines {
-
-std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings) {
-  const std::size_t n = points.size();
-  if (one_rings.size() != n) throw InvalidInput("point_spacing: one 1-ring per point is needed");
-  std::vector<double> spacing(n, 0.0);
-  const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t j = 0; j < count; ++j) {
-    const std::size_t i = std::size_t(j);
-    const IndexRange ring = one_rings[i];
-    if (ring.empty()) continue;
-    double d = 0;
-    for (Index q : ring) d += (points[q] - points[i]).norm();
-    spacing[i] = d / double(ring.size());
-  }
-  return spacing;
-}
 
 std::vector<double> segment_spacing(const std::vector<double>& point_spacing,
                                     const Segmentation& segmentation) {
@@ -109,27 +93,35 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
       return std::min(dims[d] - 1, std::max(0, int((x - lo[d]) / cell)));
     };
     std::vector<char> marked(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2], 0);
+    std::vector<char> marked_x(static_cast<std::size_t>(dims[0]), 0);  // a marked cell in the slab
     for (const Box& box : boxes) {
       int from[3], to[3];
       for (int d = 0; d < 3; ++d) {
         from[d] = cell_of(std::min(box.a[d], box.b[d]) - box.margin, d);
         to[d] = cell_of(std::max(box.a[d], box.b[d]) + box.margin, d);
       }
-      for (int x = from[0]; x <= to[0]; ++x)
+      for (int x = from[0]; x <= to[0]; ++x) {
+        marked_x[std::size_t(x)] = 1;
         for (int y = from[1]; y <= to[1]; ++y)
           for (int z = from[2]; z <= to[2]; ++z)
             marked[(std::size_t(x) * dims[1] + y) * dims[2] + z] = 1;
+      }
     }
-    for (Index i = 0; i < Index(points.size()); ++i) {
-      if (!(point_spacing[i] > 0)) continue;
-      const Vec3& p = points[i];
-      if (p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1] || p[2] < lo[2] ||
-          p[2] > hi[2])
-        continue;
-      if (marked[(std::size_t(cell_of(p[0], 0)) * dims[1] + cell_of(p[1], 1)) * dims[2] +
-                 cell_of(p[2], 2)])
-        surface.push_back(i);
-    }
+    // Every point is looked at (three times a run): in parallel, gathered in index order.
+    std::vector<std::vector<Index>> blocks = detail::gather_per_block<Index>(
+        points.size(), [&](std::size_t first, std::size_t last, std::vector<Index>& out) {
+          for (std::size_t i = first; i < last; ++i) {
+            const Vec3& p = points[i];
+            if (p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1] ||
+                p[2] < lo[2] || p[2] > hi[2] || !(point_spacing[i] > 0))
+              continue;
+            const int x = cell_of(p[0], 0);
+            if (!marked_x[std::size_t(x)]) continue;  // one division for most points
+            if (marked[(std::size_t(x) * dims[1] + cell_of(p[1], 1)) * dims[2] + cell_of(p[2], 2)])
+              out.push_back(Index(i));
+          }
+        });
+    surface = detail::concatenate(blocks);
   }
   tree_ = std::make_unique<Tree>(points, std::move(surface));
 }
