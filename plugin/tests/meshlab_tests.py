@@ -20,6 +20,7 @@ import argparse
 import os
 import re
 import signal
+import struct
 import subprocess
 import sys
 import time
@@ -154,12 +155,79 @@ def case_sample(a):
     check(status == 0 and os.path.exists(from_ply) and count_obj_edges(from_ply) == edges,
           "MeshLab opens the program's PLY lines with all %d edges (got %d)"
           % (edges, count_obj_edges(from_ply) if os.path.exists(from_ply) else -1))
+    # The crease angle of every line vertex: the program's PLY property crease_angle and
+    # the MeshLab layer's per-vertex quality (saved with -m vq) are the same, vertex by vertex.
+    quality_ply = os.path.join(a.work, "meshlab_lines_quality.ply")
+    status, log = meshlabserver(a.prefix, ["-i", a.cloud, "-s", a.mlx, "-o", quality_ply, "-l", "x",
+                                           "-m", "vq"], a.work, "quality.log")
+    angles = read_ply_vertex_property(cli_ply, "crease_angle")
+    quality = read_ply_vertex_property(quality_ply, "quality") if status == 0 else None
+    check(angles is not None and len(angles) == ply_vertex_count(cli_ply) and len(angles) > 0
+          and all(0 <= x <= 180 for x in angles),
+          "the program's PLY gives every line vertex a crease angle in [0, 180] degrees")
+    check(quality is not None and angles is not None and len(quality) == len(angles)
+          and all(abs(q - c) <= 1e-3 * max(1.0, abs(c)) for q, c in zip(quality, angles)),
+          "the MeshLab layer's vertex quality is the crease angle of the program's PLY")
     dxf = os.path.join(a.work, "meshlab_lines.dxf")
     status, log = meshlabserver(a.prefix, ["-i", out, "-o", dxf], a.work, "dxf.log")
     check("Failed saving" in log and os.path.exists(dxf)
           and open(dxf).read().count("\nLINE\n") == edges,
           "MeshLab writes the %d edges as DXF LINEs yet says 'Failed saving' (README)" % edges)
     return finish()
+
+
+PLY_FORMATS = {"char": "b", "int8": "b", "uchar": "B", "uint8": "B", "short": "h", "int16": "h",
+               "ushort": "H", "uint16": "H", "int": "i", "int32": "i", "uint": "I",
+               "uint32": "I", "float": "f", "float32": "f", "double": "d", "float64": "d"}
+
+
+def read_ply_header(path):
+    """(format, elements [(name, count, [(type, name)])], offset of the data)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    end = data.find(b"end_header\n")
+    if not data.startswith(b"ply") or end < 0:
+        return None, [], 0, data
+    fmt, elements = None, []
+    for line in data[:end].decode("ascii", "replace").splitlines():
+        words = line.split()
+        if not words:
+            continue
+        if words[0] == "format":
+            fmt = words[1]
+        elif words[0] == "element":
+            elements.append((words[1], int(words[2]), []))
+        elif words[0] == "property" and elements:
+            elements[-1][2].append(tuple(words[1:]))
+    return fmt, elements, end + len("end_header\n"), data
+
+
+def read_ply_vertex_property(path, name):
+    """The values of one scalar vertex property of a PLY (ASCII or binary little endian),
+    or None when the file or the property is missing."""
+    if not os.path.exists(path):
+        return None
+    fmt, elements, offset, data = read_ply_header(path)
+    if not elements or elements[0][0] != "vertex":
+        return None
+    _, count, properties = elements[0]
+    names = [p[-1] for p in properties]
+    if name not in names or any(p[0] == "list" for p in properties):
+        return None
+    column = names.index(name)
+    if fmt == "ascii":
+        rows = data[offset:].decode("ascii", "replace").splitlines()[:count]
+        return [float(r.split()[column]) for r in rows]
+    if fmt != "binary_little_endian":
+        return None
+    record = struct.Struct("<" + "".join(PLY_FORMATS[p[0]] for p in properties))
+    return [record.unpack_from(data, offset + i * record.size)[column] for i in range(count)]
+
+
+def ply_vertex_count(path):
+    """The vertex count of a PLY."""
+    _, elements, _, _ = read_ply_header(path)
+    return elements[0][1] if elements and elements[0][0] == "vertex" else -1
 
 
 def case_paper(a):
