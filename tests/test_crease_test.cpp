@@ -81,6 +81,17 @@ TEST_CASE("a dihedral is a crease with its angle, at every angle from 25 to 120 
   CHECK(std::abs(m.outer_angle_degrees - m.inner_angle_degrees) < 10);
 }
 
+TEST_CASE("a candidate on a crease lies on both planes, one beside it does not") {
+  const Cloud c = dihedral(90);
+  const CreaseMeasurement on = measure_at(c, 0);
+  REQUIRE(on.measured);
+  CHECK(on.offset_spacings < 0.5);
+  // Two spacings beside the crease, on the floor: the wall's plane is two spacings away.
+  const CreaseMeasurement beside = measure_at(c, -2);
+  REQUIRE(beside.measured);
+  CHECK(beside.offset_spacings == Approx(2).margin(0.5));
+}
+
 TEST_CASE("a flat plane has no crease") {
   const CreaseMeasurement m = measure_at(dihedral(0));
   REQUIRE(m.measured);

@@ -485,6 +485,51 @@ TEST_CASE("refine vertices: a vertex on too shallow a crease is removed") {
   }
 }
 
+TEST_CASE("refine vertices: the two-scale angle decides where two parallel planes outnumber "
+          "the face across the crease") {
+  // A right-angle crease whose floor is two large segments (the column x = 1 and x >= 2)
+  // and whose wall near the crease (t <= 3, within the 3 rings the planes are fitted in) is
+  // one-point segments: the best-supported large segments are both floor, parallel, as two
+  // strips of one cylinder are on a curved part. The two-scale test sees the right angle.
+  TwoPlanes s = two_planes(11, 90.0);
+  const int n = s.n;
+  Segmentation& seg = s.step1.segmentation;
+  const Index strip = Index(2 + n);  // the floor column x = 1
+  Index next = strip + 1;
+  for (int y = 0; y < n; ++y) {
+    seg.segment_of_point[std::size_t(y * n + 1)] = strip;
+    for (int t = 1; t <= 3; ++t) seg.segment_of_point[std::size_t(n * n + y * (n - 1) + t - 1)] = next++;
+  }
+  seg.segment_size.assign(next, 0);
+  for (Index id : seg.segment_of_point) ++seg.segment_size[id];
+  s.g_all = build_segment_graph(s.points, s.step1.one_rings, seg, 10);
+  REQUIRE(s.g_all.is_large[0]);
+  REQUIRE(s.g_all.is_large[1]);
+  REQUIRE(s.g_all.is_large[strip]);
+  const Index v = s.crease_segment(5);
+  const FeatureGraph start = make_graph(s.g_all.representative_point,
+                                        {{s.crease_segment(4), v}, {v, s.crease_segment(6)}});
+  RefinementParameters parameters;
+  parameters.min_crease_angle_degrees = 21.0;
+  parameters.two_scale_crease_test = true;
+  std::vector<float> angles;
+  SECTION("the test decides: the crease vertices stay, with their right angle") {
+    parameters.crease_test_decides = true;
+    FeatureGraph graph = start;
+    refine_vertices(graph, s.points, s.step1, s.g_all, parameters, &angles);
+    CHECK(graph.has_vertex(v));
+    CHECK(graph.edge_count() == 2);
+    REQUIRE(angles.size() > v);
+    CHECK(angles[v] == Approx(90).margin(10));
+  }
+  SECTION("the planes' check as well: the floor's two strips remove them") {
+    parameters.crease_test_decides = false;
+    FeatureGraph graph = start;
+    refine_vertices(graph, s.points, s.step1, s.g_all, parameters, &angles);
+    CHECK_FALSE(graph.has_vertex(v));
+  }
+}
+
 TEST_CASE("refine vertices: bad input throws InvalidInput") {
   const TwoPlanes s = two_planes(6, 90.0);
   FeatureGraph graph(s.g_all.representative_point);

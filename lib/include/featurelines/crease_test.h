@@ -33,6 +33,10 @@ struct CreaseMeasurement {
   double outer_angle_degrees = 0;
   /// 2 inner - outer, clamped to [0, 180]: the angle of the normal jump at the candidate.
   double crease_angle_degrees = 0;
+  /// The distance of the seeds' centroid from the farther of the two inner planes, in local
+  /// sample spacings: small on a crease; a candidate beside a crease (within r of it, not on
+  /// it) measures the crease's angle too, at a distance.
+  double offset_spacings = 0;
 };
 
 /// The test on one point cloud; reusable across candidates (its scratch space is sized to
@@ -69,11 +73,13 @@ class CreaseTest {
 /// The crease angle (degrees) at every present vertex of `graph` that is a small segment
 /// (slot < segment count, segment not large), measured on the segment's points; NaN for the
 /// other slots and where the test measured nothing. Indexed by graph slot. In parallel,
-/// the same result for any thread count.
+/// the same result for any thread count. `offsets`, if given, receives
+/// CreaseMeasurement::offset_spacings the same way.
 std::vector<float> measure_crease_angles(const FeatureGraph& graph, const std::vector<Vec3>& points,
                                          const FirstOrderSegmentation& step1,
                                          const std::vector<char>& segment_is_large,
-                                         const CreaseTestParameters& parameters);
+                                         const CreaseTestParameters& parameters,
+                                         std::vector<float>* offsets = nullptr);
 
 /// Gives each present vertex without a crease angle (NaN: a corner made by close_gaps, a
 /// segment without two measurable sides) the mean of its measured neighbours, repeated

@@ -33,6 +33,15 @@ struct RefinementParameters {
   /// edges, a passing vertex with a further passing neighbour) stays: near a corner the
   /// outer fit sees a third face.
   bool two_scale_crease_test = false;
+  /// Ours (issue 11), with two_scale_crease_test: a vertex on a clear crease by the test
+  /// (twice min_crease_angle_degrees, its centroid within 1.5 spacings of both fitted
+  /// planes) stays without the check of min_crease_angle_degrees between the planes of its
+  /// two best-supported large segments. On curved parts that check is wrong where two large
+  /// segments of one cylinder or plane (near parallel) outnumber the face across the
+  /// crease. polish sets it where step 1's normals are 1-ring or k-nearest; with 2k-nearest
+  /// normals (the noisiest clouds) the test's measurements are disturbed (thin walls within
+  /// its outer scale) and both checks apply.
+  bool crease_test_decides = false;
   CreaseTestParameters crease_test;
 };
 

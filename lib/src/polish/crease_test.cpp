@@ -202,18 +202,25 @@ CreaseMeasurement CreaseTest::measure(IndexRange seeds) {
   result.outer_angle_degrees = turn_angle(all[0], all[1]);
   result.crease_angle_degrees =
       std::clamp(2 * result.inner_angle_degrees - result.outer_angle_degrees, 0.0, 180.0);
+  const Eigen::Vector3d at = centre - Eigen::Vector3d(origin[0], origin[1], origin[2]);
+  double offset = 0;
+  for (const PlaneSums& side : inner)
+    offset = std::max(offset, std::abs(side_normal(side).dot(at - side.centroid())));
+  result.offset_spacings = spacing > 0 ? offset / spacing : 0;
   return result;
 }
 
 std::vector<float> measure_crease_angles(const FeatureGraph& graph, const std::vector<Vec3>& points,
                                          const FirstOrderSegmentation& step1,
                                          const std::vector<char>& segment_is_large,
-                                         const CreaseTestParameters& parameters) {
+                                         const CreaseTestParameters& parameters,
+                                         std::vector<float>* offsets) {
   const std::vector<Index>& segment_of = step1.segmentation.segment_of_point;
   const std::size_t segment_count = segment_is_large.size();
   if (segment_of.size() != points.size() || step1.segmentation.segment_count() != segment_count)
     throw InvalidInput("measure_crease_angles: the segmentation and its graph disagree");
   std::vector<float> angles(graph.slot_count(), std::numeric_limits<float>::quiet_NaN());
+  if (offsets) offsets->assign(graph.slot_count(), std::numeric_limits<float>::quiet_NaN());
   std::vector<Index> candidates;
   for (Index v : graph.vertices())
     if (v < segment_count && !segment_is_large[v]) candidates.push_back(v);
@@ -257,7 +264,9 @@ std::vector<float> measure_crease_angles(const FeatureGraph& graph, const std::v
       const Index v = candidates[std::size_t(i)];
       const CreaseMeasurement m =
           test.measure({members.data() + first[v], members.data() + first[v + 1]});
-      if (m.measured) angles[v] = float(m.crease_angle_degrees);
+      if (!m.measured) continue;
+      angles[v] = float(m.crease_angle_degrees);
+      if (offsets) (*offsets)[v] = float(m.offset_spacings);
     }
   }
   return angles;

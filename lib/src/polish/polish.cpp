@@ -210,6 +210,11 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
   refinement.min_crease_angle_degrees = context.min_crease_angle_degrees;
   refinement.two_scale_crease_test = parameters.two_scale_crease_test;
   refinement.crease_test = context.crease_test;
+  // Measured (bench/README.md, issue 11): where the normals are 1-ring or k-nearest the
+  // two-scale angle alone decides; with 2k-nearest normals the plane check stays too.
+  const FirstOrderSegmentation& step1 = context.step1;
+  refinement.crease_test_decides = step1.normals_used != NormalEstimation::knn_pca ||
+                                   step1.normals_neighbors <= step1.k_used;
   refine_vertices(graph, context.points, context.step1, context.g_all, refinement,
                   &report.crease_angles);
   const double merge_radius = parameters.merge_radius_factor * median_edge_length(graph);

@@ -18,6 +18,15 @@ namespace {
 
 constexpr Index kUnseen = ~Index(0);
 
+// With crease_test_decides, the two-scale angle decides alone where it is clear (at least
+// this factor times min_crease_angle_degrees; a weak reading, such as 21 degrees on the
+// cylinder's right-angle rim where two wall strips are the best-supported planes, keeps
+// the planes' check) and the candidate lies on the crease it measured (its centroid within
+// kMaxOffsetSpacings of both fitted planes: a candidate beside a crease measures its angle
+// too). Measured: bench/README.md (issue 11).
+constexpr double kClearCreaseFactor = 2.0;
+constexpr double kMaxOffsetSpacings = 1.5;
+
 // A plane fitted to the points of one large segment near the vertex.
 struct PlaneFit {
   Index segment = kUnseen;
@@ -65,9 +74,10 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
   }
 
   // The two-scale crease test: a bend is no crease, however much its normals turn.
-  std::vector<float> angles;
+  std::vector<float> angles, offsets;
   if (parameters.two_scale_crease_test || crease_angles)
-    angles = measure_crease_angles(graph, points, step1, g_all.is_large, parameters.crease_test);
+    angles = measure_crease_angles(graph, points, step1, g_all.is_large, parameters.crease_test,
+                                   &offsets);
 
   const auto bend = [&](Index v) {
     return v < angles.size() && !std::isnan(angles[v]) &&
@@ -175,7 +185,12 @@ void refine_vertices(FeatureGraph& graph, const std::vector<Vec3>& points,
     double d0, d1, d2;
     if (fits[1].count < 3 || !plane_of(fits[0], n0, d0) || !plane_of(fits[1], n1, d1)) continue;
     const double c = n0.dot(n1);
-    if (parameters.min_crease_angle_degrees > 0 && std::abs(c) > min_crease_cos) {
+    // The two-scale test alone decides for a clear crease that the candidate lies on.
+    const bool decided = parameters.two_scale_crease_test && parameters.crease_test_decides &&
+                         v < angles.size() && !std::isnan(angles[v]) &&
+                         angles[v] >= kClearCreaseFactor * parameters.min_crease_angle_degrees &&
+                         offsets[v] <= kMaxOffsetSpacings;
+    if (parameters.min_crease_angle_degrees > 0 && !decided && std::abs(c) > min_crease_cos) {
       shallow.push_back(v);
       continue;
     }
