@@ -124,8 +124,19 @@ namespace {
 /// a small part of step 1.
 constexpr std::size_t kNoiseSampleStride = 16;
 
-/// The residual of point i (see estimate_noise_level); negative when it has none.
-double plane_residual(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
+/// The shape of one sample point's neighbourhood, from the PCA of the point and its
+/// neighbours; a negative value where it has none.
+struct SampleShape {
+  /// RMS distance to the plane over the mean neighbour distance (estimate_noise_level).
+  double residual = -1;
+  /// sqrt(middle / largest eigenvalue): near 1 for an even disc, near 0 for neighbours
+  /// along one scan line (adapt_to_scan_lines).
+  double spread_ratio = -1;
+};
+
+SampleShape shape_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
+  SampleShape shape;
+  if (neighbors.empty()) return shape;
   detail::CovarianceAccumulator accumulator(points[i]);
   accumulator.add(points[i]);
   double distance = 0;
@@ -133,60 +144,52 @@ double plane_residual(const std::vector<Vec3>& points, Index i, IndexRange neigh
     accumulator.add(points[j]);
     distance += (points[j] - points[i]).norm();
   }
-  if (neighbors.empty() || distance == 0) return -1;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(accumulator.covariance(), Eigen::EigenvaluesOnly);
   const double mean_distance = distance / double(neighbors.size());
-  return std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) / mean_distance;
+  if (distance != 0)
+    shape.residual = std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) / mean_distance;
+  const double largest = eigen.eigenvalues()[2];
+  if (neighbors.size() >= 3 && largest > 0)
+    shape.spread_ratio = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest);
+  return shape;
 }
 
-/// The median residual over the sample points (input indices 0, 16, 32, ...), read where
-/// the points are stored: input point i at position[i] (null: the identity). The value
-/// does not depend on the storage order nor on the thread count.
-double median_residual(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
-                       const Index* position) {
+/// The median of the values >= 0 (`none` if there is none).
+double median_of_known(std::vector<double>& values, double none) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return v < 0; }),
+               values.end());
+  if (values.empty()) return none;
+  auto middle = values.begin() + values.size() / 2;
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+struct CloudShape {
+  double noise_level = 0;   ///< median residual (0 without any)
+  double spread_ratio = 1;  ///< median spread ratio (1 without any)
+};
+
+/// The medians of the sample points' shapes (input indices 0, 16, 32, ...), read where
+/// the points are stored: input point i at position[i] (null: the identity). The values
+/// do not depend on the storage order nor on the thread count.
+
+CloudShape median_shape(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
+                        const Index* position) {
   const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
-  std::vector<double> residual(samples);
+  std::vector<double> residual(samples), ratio(samples);
 #pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::parallel_minimum() / 16)
   for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
     const std::size_t input = std::size_t(s) * kNoiseSampleStride;
     const Index at = position ? position[input] : Index(input);
-    residual[std::size_t(s)] = plane_residual(points, at, k_neighbors[at]);
+    const SampleShape shape = shape_of(points, at, k_neighbors[at]);
+    residual[std::size_t(s)] = shape.residual;
+    ratio[std::size_t(s)] = shape.spread_ratio;
   }
-  residual.erase(std::remove_if(residual.begin(), residual.end(), [](double r) { return r < 0; }),
-                 residual.end());
-  if (residual.empty()) return 0.0;
-  auto middle = residual.begin() + residual.size() / 2;
-  std::nth_element(residual.begin(), middle, residual.end());
-  return *middle;
-}
-
-/// How evenly the k nearest neighbours spread around a point in its tangent plane: the
-/// square root of the middle over the largest eigenvalue of their covariance (1 for an
-/// even disc, near 0 for neighbours along one scan line), the median over the same sample
-/// points as the noise level.
-double median_spread_ratio(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
-                           const Index* position) {
-  const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
-  std::vector<double> ratio(samples, -1.0);
-#pragma omp parallel for schedule(static) if (std::int64_t(samples) > detail::parallel_minimum() / 16)
-  for (std::int64_t s = 0; s < std::int64_t(samples); ++s) {
-    const std::size_t input = std::size_t(s) * kNoiseSampleStride;
-    const Index at = position ? position[input] : Index(input);
-    if (k_neighbors[at].size() < 3) continue;
-    detail::CovarianceAccumulator accumulator(points[at]);
-    accumulator.add(points[at]);
-    for (Index j : k_neighbors[at]) accumulator.add(points[j]);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-    eigen.computeDirect(accumulator.covariance(), Eigen::EigenvaluesOnly);
-    const double largest = eigen.eigenvalues()[2];
-    if (largest > 0) ratio[std::size_t(s)] = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest);
-  }
-  ratio.erase(std::remove_if(ratio.begin(), ratio.end(), [](double r) { return r < 0; }), ratio.end());
-  if (ratio.empty()) return 1.0;
-  auto middle = ratio.begin() + ratio.size() / 2;
-  std::nth_element(ratio.begin(), middle, ratio.end());
-  return *middle;
+  CloudShape cloud;
+  cloud.noise_level = median_of_known(residual, 0.0);
+  cloud.spread_ratio = median_of_known(ratio, 1.0);
+  return cloud;
 }
 
 }  // namespace
@@ -194,7 +197,24 @@ double median_spread_ratio(const std::vector<Vec3>& points, const IndexLists& k_
 double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k_neighbors) {
   if (k_neighbors.size() != points.size())
     throw InvalidInput("estimate_noise_level: one neighbour list per point is needed");
-  return median_residual(points, k_neighbors, nullptr);
+  return median_shape(points, k_neighbors, nullptr).noise_level;
+}
+
+std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings) {
+  const std::size_t n = points.size();
+  if (one_rings.size() != n) throw InvalidInput("point_spacing: one 1-ring per point is needed");
+  std::vector<double> spacing = detail::large_vector<double>(n, 0.0);
+  const std::int64_t count = std::int64_t(n);
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+  for (std::int64_t j = 0; j < count; ++j) {
+    const std::size_t i = std::size_t(j);
+    const IndexRange ring = one_rings[i];
+    if (ring.empty()) continue;
+    double d = 0;
+    for (Index q : ring) d += (points[q] - points[i]).norm();
+    spacing[i] = d / double(ring.size());
+  }
+  return spacing;
 }
 
 FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
@@ -235,7 +255,10 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     report(0.05, "k nearest neighbours");
     IndexLists k_neighbors =
         detail::k_nearest_neighbors_ranked(sorted, parameters.k, order.data());
-    result.spread_ratio = median_spread_ratio(sorted, k_neighbors, position.data());
+    // The noise level and the spread ratio come from the same sample neighbourhoods.
+    const CloudShape shape = median_shape(sorted, k_neighbors, position.data());
+    result.spread_ratio = shape.spread_ratio;
+    bool lists_changed = false;  // the noise level is measured on the final lists
     result.k_used = parameters.k;
     if (parameters.adapt_to_scan_lines && result.spread_ratio < parameters.min_spread_ratio) {
       // Ours: on scan stripes the k nearest neighbours line up along one line, their plane
@@ -244,6 +267,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       result.k_used = 2 * parameters.k;
       if (points.size() > std::size_t(result.k_used)) {
         k_neighbors = detail::k_nearest_neighbors_ranked(sorted, result.k_used, order.data());
+        lists_changed = true;
       } else {
         result.k_used = parameters.k;
       }
@@ -255,15 +279,22 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       outliers.local_ratio = parameters.outlier_ratio;
       sorted_outlier = find_outliers(sorted, k_neighbors, outliers);
       for (char o : sorted_outlier) result.outlier_count += o ? 1 : 0;
-      if (result.outlier_count > 0) k_neighbors = without_outliers(k_neighbors, sorted_outlier);
+      if (result.outlier_count > 0) {
+        k_neighbors = without_outliers(k_neighbors, sorted_outlier);
+        lists_changed = true;
+      }
       result.is_outlier.resize(n);
-      for (std::size_t i = 0; i < n; ++i) result.is_outlier[order[i]] = sorted_outlier[i];
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+      for (std::int64_t i = 0; i < count; ++i)
+        result.is_outlier[order[std::size_t(i)]] = sorted_outlier[std::size_t(i)];
     }
     report(0.40, "1-rings");
     std::vector<char> sorted_hull;
     sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data(), &sorted_hull);
     result.on_hull.resize(n);
-    for (std::size_t i = 0; i < n; ++i) result.on_hull[order[i]] = sorted_hull[i];
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+    for (std::int64_t i = 0; i < count; ++i)
+      result.on_hull[order[std::size_t(i)]] = sorted_hull[std::size_t(i)];
     report(0.70, "normals");
     result.normals_used = parameters.normals;
     if (parameters.normals == NormalEstimation::automatic) {
@@ -271,7 +302,9 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
       // the k nearest neighbours average the noise out (measured: bench/results/quality.md).
       // The estimate of the input order (the same sample points, the same list order),
       // read in storage order.
-      result.noise_level = median_residual(sorted, k_neighbors, position.data());
+      result.noise_level = lists_changed
+                               ? median_shape(sorted, k_neighbors, position.data()).noise_level
+                               : shape.noise_level;
       result.normals_used = result.noise_level > parameters.noise_threshold
                                 ? NormalEstimation::knn_pca
                                 : NormalEstimation::one_ring_pca;
@@ -305,20 +338,33 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
                            std::to_string(int(parameters.normals)));
     }
   }
+  {
+    // In storage order the 1-rings' points are near each other in memory.
+    const std::vector<double> sorted_spacing = point_spacing(sorted, sorted_rings);
+    result.point_spacing = detail::large_vector<double>(n, 0.0);
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+    for (std::int64_t i = 0; i < count; ++i)
+      result.point_spacing[std::size_t(i)] = sorted_spacing[position[std::size_t(i)]];
+  }
   std::vector<Vec3>().swap(sorted);
 
   // Back to the input order: list of input point i = the list at position[i], entries
-  // mapped to input indices (their order, by input index, is kept).
+  // mapped to input indices (their order, by input index, is kept). The lists are read in
+  // storage order and written where they go: the reads stay sequential and the scattered
+  // writes do not wait on each other, where reading at position[i] chained two misses.
   IndexLists& rings = result.one_rings;
   rings.offsets = detail::large_vector<Index>(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    rings.offsets[i + 1] = rings.offsets[i] + Index(sorted_rings[position[i]].size());
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+  for (std::int64_t s = 0; s < count; ++s)
+    rings.offsets[std::size_t(order[std::size_t(s)]) + 1] =
+        Index(sorted_rings[std::size_t(s)].size());
+  for (std::size_t i = 0; i < n; ++i) rings.offsets[i + 1] += rings.offsets[i];
   detail::reserve_large(rings.items, sorted_rings.items.size());
   rings.items.resize(sorted_rings.items.size());
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t i = 0; i < count; ++i) {
-    Index* out = rings.items.data() + rings.offsets[std::size_t(i)];
-    for (Index q : sorted_rings[position[std::size_t(i)]]) *out++ = order[q];
+  for (std::int64_t s = 0; s < count; ++s) {
+    Index* out = rings.items.data() + rings.offsets[order[std::size_t(s)]];
+    for (Index q : sorted_rings[std::size_t(s)]) *out++ = order[q];
   }
   // The growing runs in storage order too (its rows, seeds and queue follow the input
   // order, see grow_regions_ranked), on normals in storage order.
@@ -332,8 +378,8 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     detail::reserve_large(result.normals, n);
     result.normals.resize(n);
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-    for (std::int64_t i = 0; i < count; ++i)
-      result.normals[std::size_t(i)] = sorted_normals[position[std::size_t(i)]];
+    for (std::int64_t s = 0; s < count; ++s)
+      result.normals[order[std::size_t(s)]] = sorted_normals[std::size_t(s)];
   }
   report(0.80, "region growing");
   Segmentation grown = detail::grow_regions_ranked(sorted_rings, sorted_normals, parameters,
@@ -342,9 +388,9 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   detail::reserve_large(result.segmentation.segment_of_point, n);
   result.segmentation.segment_of_point.resize(n);
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t i = 0; i < count; ++i)
-    result.segmentation.segment_of_point[std::size_t(i)] =
-        grown.segment_of_point[position[std::size_t(i)]];
+  for (std::int64_t s = 0; s < count; ++s)
+    result.segmentation.segment_of_point[order[std::size_t(s)]] =
+        grown.segment_of_point[std::size_t(s)];
   return result;
 }
 
