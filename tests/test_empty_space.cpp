@@ -89,3 +89,36 @@ TEST_CASE("empty space: the spacing of a segment is its points' mean 1-ring dist
   seg.segment_of_point.pop_back();
   CHECK_THROWS_AS(segment_spacing(points, rings, seg), InvalidInput);
 }
+
+TEST_CASE("empty space: a corner of close_gaps off the data loses its edges, however short") {
+  // Where two rays meet outside the scanned region (an occlusion silhouette), the corner
+  // close_gaps made lies off the data: its edges are short, but they run over empty space.
+  const std::vector<Vec3> points = two_rows();
+  const std::vector<double> point_spacing(points.size(), 0.1);
+  FeatureGraph graph({Vec3(0.5f, 0, 0), Vec3(0.7f, 0, 0)});
+  // The segments' 1-ring spacing is coarser than the points' (as along scan lines), so an
+  // edge is long beyond 4 x 0.1.
+  const std::vector<double> segment_spacing{0.2, 0.2};
+  // 0.25 above the first row (2.5 spacings): no point within twice its spacing.
+  const Index off = graph.add_slot(Vec3(0.6f, 0.25f, 0));
+  // 0.05 above it: on the data.
+  const Index on = graph.add_slot(Vec3(0.6f, 0.05f, 0));
+  graph.add_edge(0, off);
+  graph.add_edge(off, 1);
+  graph.add_edge(0, on);
+  graph.add_edge(on, 1);
+  LongEdgeParameters parameters;  // factor 4: every edge here is shorter than 4 x 0.1
+  parameters.split_sampled = true;
+  CHECK(cut_edges_across_empty_space(graph, points, point_spacing, segment_spacing,
+                                     parameters) == 2);
+  CHECK_FALSE(graph.has_edge(0, off));
+  CHECK_FALSE(graph.has_edge(off, 1));
+  CHECK(graph.has_edge(0, on));
+  CHECK(graph.has_edge(on, 1));
+  CHECK(graph.slot_count() == 4);  // short edges are never split
+  // Between two segments the same short edge is never probed: their ends are on the data.
+  FeatureGraph segments({Vec3(0.5f, 0, 0), Vec3(0.6f, 0.25f, 0)});
+  segments.add_edge(0, 1);
+  CHECK(cut_edges_across_empty_space(segments, points, point_spacing, segment_spacing,
+                                     parameters) == 0);
+}

@@ -66,7 +66,9 @@ struct LongEdgeParameters {
 
 /// Removes every long edge that crosses empty space (see SampledSpace: probed every local
 /// spacing, reach `factor` / 2 1-ring spacings of its coarser end) and, when asked, splits
-/// the others (new vertex slots at their positions). Returns the number of edges removed.
+/// the others (new vertex slots at their positions). An edge with an end that is no
+/// segment (a corner slot of close_gaps, which may lie off the data) is probed whatever
+/// its length, without the reach. Returns the number of edges removed.
 std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<Vec3>& points,
                                          const std::vector<double>& point_spacing,
                                          const std::vector<double>& segment_spacing,

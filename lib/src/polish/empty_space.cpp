@@ -169,6 +169,7 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
   const std::vector<Vec3>& positions = graph.positions();
   std::vector<Edge> candidates, cut, split;
   std::vector<double> candidate_local, candidate_reach, split_local;
+  std::vector<bool> candidate_long;
   std::vector<SampledSpace::Box> boxes;
   for (const Edge& e : graph.edges()) {
     // The finer end decides, with a margin of 2: the 1-ring spacing of a segment averages
@@ -180,7 +181,14 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
     const double local = 0.5 * finer;
     const Vec3& a = positions[e.first];
     const Vec3& b = positions[e.second];
-    if (!(local > 0) || !((a - b).norm() > parameters.factor * local)) continue;
+    // A segment's vertex is on the data (its representative point, or moved onto the
+    // crease within reach of its points); a vertex that is no segment (a corner made by
+    // close_gaps where two rays meet) may lie off it, so its edges are probed whatever
+    // their length.
+    const bool ends_on_data =
+        e.first < segment_spacing.size() && e.second < segment_spacing.size();
+    const bool long_edge = (a - b).norm() > parameters.factor * local;
+    if (!(local > 0) || (ends_on_data && !long_edge)) continue;
     if (parameters.remove_beyond > 0 &&
         (a - b).norm() > parameters.remove_beyond * std::max(sa, sb)) {
       cut.push_back(e);
@@ -188,8 +196,8 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
     }
     // Empty space is a gap wider than about `factor` spacings of the coarser end: between
     // scan stripes (gaps of 2-3 spacings) a crease runs on.
-    const double reach = 0.5 * parameters.factor * std::max(sa, sb);
-    if ((a - b).norm() <= 2 * reach) {
+    const double reach = ends_on_data ? 0.5 * parameters.factor * std::max(sa, sb) : 0.0;
+    if (ends_on_data && (a - b).norm() <= 2 * reach) {
       // Every probe lies within `reach` of an end, which is on the data: no need to look.
       if (parameters.split_sampled) {
         split.push_back(e);
@@ -200,6 +208,7 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
     candidates.push_back(e);
     candidate_local.push_back(local);
     candidate_reach.push_back(reach);
+    candidate_long.push_back(long_edge);
     // The probes reach twice a point's spacing; a point 8 local spacings off is no help.
     boxes.push_back({a, b, 8 * std::max(sa, sb)});
   }
@@ -209,7 +218,7 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
       const Edge& e = candidates[i];
       if (space.segment_is_sampled(positions[e.first], positions[e.second], candidate_local[i],
                                    candidate_reach[i])) {
-        if (parameters.split_sampled) {
+        if (parameters.split_sampled && candidate_long[i]) {
           split.push_back(e);
           split_local.push_back(candidate_local[i]);
         }
