@@ -5,6 +5,7 @@
 #include "featurelines/segment_graph.h"
 
 #include <algorithm>
+#include <cstring>
 #include <initializer_list>
 #include <vector>
 
@@ -16,6 +17,22 @@ using featurelines::Index;
 using featurelines::IndexLists;
 using featurelines::SegmentGraph;
 using featurelines::Vec3;
+
+/// A position from double literals.
+inline Vec3 P(double x, double y, double z = 0) { return Vec3(float(x), float(y), float(z)); }
+
+inline double distance(const Vec3& a, const Vec3& b) { return double((a - b).norm()); }
+
+/// Whether two position lists are the same bit for bit (nothing moved, not even by rounding).
+inline bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+/// Positions `first`, `first + step`, ... on the line from `start`.
+inline void put_line(std::vector<Vec3>& positions, Index first, int count, const Vec3& start,
+                     const Vec3& step) {
+  for (int i = 0; i < count; ++i) positions[first + Index(i)] = start + step * float(i);
+}
 
 /// A feature graph on `slots` slots with the given vertices and edges.
 inline FeatureGraph make_graph(std::size_t slots, const std::vector<Edge>& edges,

@@ -13,27 +13,13 @@
 using namespace featurelines;
 using fixtures::concat;
 using fixtures::make_graph;
+using fixtures::P;
+using fixtures::distance;
+using fixtures::same_bits;
+using fixtures::put_line;
 using fixtures::path;
 using fixtures::path_range;
 using fixtures::sorted;
-
-namespace {
-
-Vec3 P(double x, double y, double z = 0) { return Vec3(float(x), float(y), float(z)); }
-
-double distance(const Vec3& a, const Vec3& b) { return double((a - b).norm()); }
-
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
-
-/// Positions `first`, `first + step`, ... on the line from `start`.
-void put_line(std::vector<Vec3>& positions, Index first, int count, const Vec3& start,
-              const Vec3& step) {
-  for (int i = 0; i < count; ++i) positions[first + Index(i)] = start + step * float(i);
-}
-
-}  // namespace
 
 TEST_CASE("close gaps: two collinear chains facing each other") {
   // Chain 0-1-2-3 on the x axis ends at x = 3 pointing +x; chain 4-5-6-7 starts at 3 + gap

@@ -14,20 +14,11 @@
 
 using namespace featurelines;
 using fixtures::make_graph;
+using fixtures::P;
+using fixtures::distance;
+using fixtures::same_bits;
 using fixtures::two_planes;
 using fixtures::TwoPlanes;
-
-namespace {
-
-Vec3 P(double x, double y, double z = 0) { return Vec3(float(x), float(y), float(z)); }
-
-double distance(const Vec3& a, const Vec3& b) { return double((a - b).norm()); }
-
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
-
-}  // namespace
 
 TEST_CASE("refine vertices: a vertex off a right-angle crease moves onto it") {
   const TwoPlanes s = two_planes(11, 90.0);
