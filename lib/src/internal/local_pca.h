@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 namespace featurelines::detail {
@@ -72,6 +73,13 @@ inline PrincipalAxes principal_axes(const Eigen::Matrix3d& covariance) {
     result.eigenvalue[j] = solver.eigenvalues()(j);
   }
   return result;
+}
+
+/// How evenly a point set spreads in its plane, from the covariance's eigenvalues
+/// (ascending): sqrt(middle / largest), near 1 for an even disc, near 0 for points along one
+/// line (a scan line); -1 where the set has no spread.
+inline double spread_ratio(double middle, double largest) {
+  return largest > 0 ? std::sqrt(std::max(0.0, middle) / largest) : -1.0;
 }
 
 /// Relative tolerance on eigenvalues: below it a spread counts as none (the point set is

@@ -167,9 +167,16 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
   if (!(parameters.factor > 0)) return 0;
   // The graph's own vector: indexing it stays valid when a split appends a slot.
   const std::vector<Vec3>& positions = graph.positions();
-  std::vector<Edge> candidates, cut, split;
-  std::vector<double> candidate_local, candidate_reach, split_local;
-  std::vector<bool> candidate_long;
+  // An edge to probe: the probe step, the reach of its ends, whether it is long enough
+  // to be split.
+  struct Candidate {
+    Edge edge;
+    double local, reach;
+    bool long_edge;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<Edge> cut, split;
+  std::vector<double> split_local;
   std::vector<SampledSpace::Box> boxes;
   for (const Edge& e : graph.edges()) {
     // The finer end decides, with a margin of 2: the 1-ring spacing of a segment averages
@@ -205,22 +212,18 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
       }
       continue;
     }
-    candidates.push_back(e);
-    candidate_local.push_back(local);
-    candidate_reach.push_back(reach);
-    candidate_long.push_back(long_edge);
+    candidates.push_back({e, local, reach, long_edge});
     // The probes reach twice a point's spacing; a point 8 local spacings off is no help.
     boxes.push_back({a, b, 8 * std::max(sa, sb)});
   }
   if (!candidates.empty()) {
     const SampledSpace space(points, point_spacing, boxes);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      const Edge& e = candidates[i];
-      if (space.segment_is_sampled(positions[e.first], positions[e.second], candidate_local[i],
-                                   candidate_reach[i])) {
-        if (parameters.split_sampled && candidate_long[i]) {
+    for (const Candidate& c : candidates) {
+      const Edge& e = c.edge;
+      if (space.segment_is_sampled(positions[e.first], positions[e.second], c.local, c.reach)) {
+        if (parameters.split_sampled && c.long_edge) {
           split.push_back(e);
-          split_local.push_back(candidate_local[i]);
+          split_local.push_back(c.local);
         }
       } else {
         cut.push_back(e);

@@ -14,14 +14,8 @@ namespace featurelines::detail {
 IndexLists k_nearest_neighbors_ranked(const std::vector<Vec3>& points, int k,
                                       const Index* rank);
 
-/// neighbors_across_scan_lines, candidates ordered by (distance, rank); `changed`, if
-/// given, receives the number of lists rewritten.
-IndexLists neighbors_across_scan_lines_ranked(const std::vector<Vec3>& points,
-                                              const IndexLists& k_neighbors, const Index* rank,
-                                              const std::vector<char>* excluded,
-                                              std::size_t* changed = nullptr);
-
-/// The same, in place (no copy of the lists); returns the number of lists rewritten.
+/// neighbors_across_scan_lines in place (no copy of the lists), candidates ordered by
+/// (distance, rank; the index when rank is null); returns the number of lists rewritten.
 std::size_t complete_across_scan_lines(const std::vector<Vec3>& points, IndexLists& k_neighbors,
                                        const Index* rank, const std::vector<char>* excluded);
 

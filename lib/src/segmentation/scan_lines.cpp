@@ -63,8 +63,8 @@ bool along_one_line(const std::vector<Vec3>& points, Index i, IndexRange neighbo
   for (Index q : neighbors) acc.add(points[q]);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(acc.covariance(), Eigen::EigenvaluesOnly);
-  const double largest = eigen.eigenvalues()[2];
-  return largest > 0 && std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest) < kLineSpread;
+  const double spread = detail::spread_ratio(eigen.eigenvalues()[1], eigen.eigenvalues()[2]);
+  return spread >= 0 && spread < kLineSpread;
 }
 
 LineAxes line_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors) {
@@ -82,10 +82,8 @@ LineAxes line_of(const std::vector<Vec3>& points, Index i, IndexRange neighbors)
     if (distance > 0 && (nearest < 0 || distance < nearest)) nearest = distance;
   }
   const detail::PrincipalAxes axes = detail::principal_axes(acc.covariance());
-  const double largest = axes.eigenvalue[2];
-  if (!(largest > 0) || nearest < 0) return line;
-  const double spread = std::sqrt(std::max(0.0, axes.eigenvalue[1]) / largest);
-  if (!(spread < kLineSpread)) return line;
+  const double spread = detail::spread_ratio(axes.eigenvalue[1], axes.eigenvalue[2]);
+  if (spread < 0 || nearest < 0 || !(spread < kLineSpread)) return line;
   line.on_line = true;
   line.centroid = sum / double(neighbors.size() + 1);
   line.direction = axes.axis[2];
@@ -177,17 +175,8 @@ bool rebalance(const std::vector<Vec3>& points, Index i, const LineAxes& line, I
 IndexLists neighbors_across_scan_lines(const std::vector<Vec3>& points,
                                        const IndexLists& k_neighbors,
                                        const std::vector<char>* excluded) {
-  return detail::neighbors_across_scan_lines_ranked(points, k_neighbors, nullptr, excluded);
-}
-
-IndexLists detail::neighbors_across_scan_lines_ranked(const std::vector<Vec3>& points,
-                                                      const IndexLists& k_neighbors,
-                                                      const Index* rank,
-                                                      const std::vector<char>* excluded,
-                                                      std::size_t* changed) {
   IndexLists result = k_neighbors;
-  const std::size_t count = complete_across_scan_lines(points, result, rank, excluded);
-  if (changed) *changed = count;
+  detail::complete_across_scan_lines(points, result, nullptr, excluded);
   return result;
 }
 

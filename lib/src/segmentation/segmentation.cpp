@@ -149,9 +149,8 @@ SampleShape shape_of(const std::vector<Vec3>& points, Index i, IndexRange neighb
   const double mean_distance = distance / double(neighbors.size());
   if (distance != 0)
     shape.residual = std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) / mean_distance;
-  const double largest = eigen.eigenvalues()[2];
-  if (neighbors.size() >= 3 && largest > 0)
-    shape.spread_ratio = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]) / largest);
+  if (neighbors.size() >= 3)
+    shape.spread_ratio = detail::spread_ratio(eigen.eigenvalues()[1], eigen.eigenvalues()[2]);
   return shape;
 }
 
