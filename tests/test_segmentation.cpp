@@ -663,6 +663,29 @@ TEST_CASE("noise level: exact plane samples give about 0 and noisy ones clearly 
   }
 }
 
+TEST_CASE("noise level: fine detail over most of a clean cloud is not noise") {
+  // A plane whose first 18 of 30 columns carry a corrugation of wavelength 4 spacings:
+  // a neighbourhood there spans a whole wave, so its plane-fit residual is large (the
+  // median sample lies on it), yet no point is off its surface.
+  const double h = 0.1;
+  const double pi = 3.14159265358979323846;
+  std::vector<Vec3> points;
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 30; ++i) {
+      const double z = i < 18 ? 0.3 * h * std::sin(2 * pi * i / 4.0 + 0.5) : 0.0;
+      points.emplace_back(float(i * h), float(j * h), float(z));
+    }
+  const SegmentationParameters parameters;
+  const double clean = estimate_noise_level(points, k_nearest_neighbors(points, 15));
+  INFO("clean noise level " << clean);
+  CHECK(clean < parameters.noise_threshold);
+  std::vector<Vec3> noisy = points;
+  add_noise(noisy, 0.2 * h, 3);
+  const double noise = estimate_noise_level(noisy, k_nearest_neighbors(noisy, 15));
+  INFO("noisy noise level " << noise);
+  CHECK(noise > parameters.noise_threshold);
+}
+
 TEST_CASE("noise level: automatic normals pick one_ring_pca when clean and knn_pca when noisy") {
   const double h = 0.1;
   std::vector<Vec3> points = perpendicular_planes(24, h);

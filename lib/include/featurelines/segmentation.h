@@ -20,8 +20,9 @@ enum class NormalEstimation {
   knn_pca,
   /// The normals that came with the input (an error if it has none).
   input,
-  /// one_ring_pca on clean clouds, knn_pca on noisy ones, decided by the median plane-fit
-  /// residual of the k nearest neighbours (estimate_noise_level) against noise_threshold.
+  /// one_ring_pca on clean clouds, knn_pca on noisy ones, decided by the lower-quartile
+  /// plane-fit residual of the k nearest neighbours (estimate_noise_level) against
+  /// noise_threshold.
   automatic,
 };
 
@@ -36,14 +37,15 @@ struct SegmentationParameters {
   double beta_degrees = 30.0;
   /// Normal estimation variant.
   NormalEstimation normals = NormalEstimation::automatic;
-  /// For NormalEstimation::automatic: above this noise level (plane-fit residual per mean
-  /// neighbour distance) the cloud counts as noisy. Measured on the benchmark's clouds:
-  /// clean ones <= 0.037 (curved parts included), 0.1% noise of the diagonal >= 0.062.
-  double noise_threshold = 0.05;
+  /// For NormalEstimation::automatic: above this noise level (estimate_noise_level) the
+  /// cloud counts as noisy. Measured on the benchmark's clouds: clean ones <= 0.029 (curved
+  /// and detailed parts included, but for a coarse fillet mesh at 0.18), 0.1% noise of the
+  /// diagonal >= 0.052.
+  double noise_threshold = 0.04;
   /// For NormalEstimation::automatic: above this noise level the normals come from the 2k
-  /// nearest neighbours (measured: 0.26-0.38 at 0.5% noise of the diagonal, 0.12-0.17 at
-  /// 0.2% but for one split mesh at 0.26).
-  double high_noise_threshold = 0.24;
+  /// nearest neighbours (measured: >= 0.22 at 0.5% noise of the diagonal, 0.10-0.20 at 0.2%
+  /// but for two ABC parts whose spacing is coarse for their size at 0.27-0.30).
+  double high_noise_threshold = 0.21;
   /// Seed of the generator that picks region-growing seeds (the paper picks them randomly).
   std::uint64_t seed = 1;
   /// Step 1b (ours): where two large segments meet at a crease with no small segment
@@ -97,9 +99,11 @@ std::vector<Vec3> estimate_normals(const std::vector<Vec3>& points,
 /// (0 for a point without a 1-ring: an outlier set aside).
 std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings);
 
-/// The noise of the cloud as the median, over every 16th point, of the RMS distance of its k
-/// nearest neighbours to their least-squares plane, divided by their mean distance to it.
-/// Near 0 on clean samples of smooth or flat parts; about 0.06 at a noise of 0.1% of the
+/// The noise of the cloud as the lower quartile, over every 16th point, of the RMS distance
+/// of its k nearest neighbours to their least-squares plane, divided by their mean distance
+/// to it. Near 0 on clean samples of smooth, flat or finely detailed parts (the quartile,
+/// not the median: detail smaller than a neighbourhood, such as a thread, raises the
+/// residual of the neighbourhoods on it); about 0.05-0.09 at a noise of 0.1% of the
 /// bounding-box diagonal (20k points).
 double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k_neighbors);
 

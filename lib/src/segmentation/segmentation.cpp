@@ -154,18 +154,24 @@ SampleShape shape_of(const std::vector<Vec3>& points, Index i, IndexRange neighb
   return shape;
 }
 
-/// The median of the values >= 0 (`none` if there is none).
-double median_of_known(std::vector<double>& values, double none) {
+/// The quantile q (0.5: the median) of the values >= 0 (`none` if there is none).
+double quantile_of_known(std::vector<double>& values, double q, double none) {
   values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return v < 0; }),
                values.end());
   if (values.empty()) return none;
-  auto middle = values.begin() + values.size() / 2;
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
+  auto at = values.begin() + std::ptrdiff_t(double(values.size() - 1) * q + 0.5);
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
 }
 
+/// The noise level is the lower quartile of the residuals, not their median: where a
+/// neighbourhood spans a thread, a thin wall or a small radius, the residual measures that
+/// shape, and on detailed parts such neighbourhoods are half of them (clean ABC parts:
+/// median 0.21-0.28, lower quartile 0.02-0.03; pure noise: quartile / median 0.81-0.85).
+constexpr double kNoiseQuantile = 0.25;
+
 struct CloudShape {
-  double noise_level = 0;   ///< median residual (0 without any)
+  double noise_level = 0;   ///< lower-quartile residual (0 without any)
   double spread_ratio = 1;  ///< median spread ratio (1 without any)
 };
 
@@ -186,8 +192,8 @@ CloudShape median_shape(const std::vector<Vec3>& points, const IndexLists& k_nei
     ratio[std::size_t(s)] = shape.spread_ratio;
   }
   CloudShape cloud;
-  cloud.noise_level = median_of_known(residual, 0.0);
-  cloud.spread_ratio = median_of_known(ratio, 1.0);
+  cloud.noise_level = quantile_of_known(residual, kNoiseQuantile, 0.0);
+  cloud.spread_ratio = quantile_of_known(ratio, 0.5, 1.0);
   return cloud;
 }
 
