@@ -7,6 +7,7 @@
 
 #include "test_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -140,6 +141,48 @@ TEST_CASE("a crease between a plane and a cylinder keeps the crease angle, not t
   const CreaseMeasurement m = measure_at(c, 0);
   REQUIRE(m.measured);
   CHECK(m.crease_angle_degrees == Approx(60).margin(7));
+}
+
+TEST_CASE("capped at the inner angle, a crease next to a second one keeps its own angle") {
+  // A step: the floor turns up by 45 degrees at u = 0 and back to flat at u = 4, inside the
+  // outer scale (2r = 6) but outside the inner one (r = 3). The outer fit of the slope side
+  // sees the upper flat too and reads less than the inner, so 2 inner - outer overshoots.
+  const double a = 45 * M_PI / 180;
+  const Cloud c = sample_profile([a](double u, double& x, double& z) {
+    const double s = std::min(std::max(u, 0.0), 4.0);
+    x = std::min(u, 0.0) + s * std::cos(a) + std::max(u - 4, 0.0);
+    z = s * std::sin(a);
+  }, 5);
+  const FirstOrderSegmentation step1 = segment_point_cloud(c.points, SegmentationParameters{});
+  std::vector<Index> seeds;
+  for (std::size_t i = 0; i < c.points.size(); ++i)
+    if (std::abs(c.u[i]) < 0.8 && std::abs(c.y[i]) < 1.5) seeds.push_back(Index(i));
+  REQUIRE(!seeds.empty());
+  const IndexRange candidate{seeds.data(), seeds.data() + seeds.size()};
+  CreaseTestParameters plain, capped;
+  capped.cap_at_inner_angle = true;
+  CreaseTest plain_test(c.points, step1.normals, step1.one_rings, plain);
+  CreaseTest capped_test(c.points, step1.normals, step1.one_rings, capped);
+  const CreaseMeasurement m = plain_test.measure(candidate);
+  const CreaseMeasurement k = capped_test.measure(candidate);
+  INFO("inner " << m.inner_angle_degrees << ", outer " << m.outer_angle_degrees << ", crease "
+                << m.crease_angle_degrees << ", capped " << k.crease_angle_degrees);
+  REQUIRE(m.measured);
+  REQUIRE(k.measured);
+  CHECK(m.outer_angle_degrees < m.inner_angle_degrees - 5);
+  CHECK(m.crease_angle_degrees > 45 + 8);
+  CHECK(k.crease_angle_degrees == Approx(45).margin(6));
+  CHECK(k.crease_angle_degrees == Approx(k.inner_angle_degrees));
+  // On a single crease the cap changes nothing.
+  const Cloud d = dihedral(45, 6);
+  std::vector<Index> s2;
+  for (std::size_t i = 0; i < d.points.size(); ++i)
+    if (std::abs(d.u[i]) < 0.8 && std::abs(d.y[i]) < 1.5) s2.push_back(Index(i));
+  const FirstOrderSegmentation d1 = segment_point_cloud(d.points, SegmentationParameters{});
+  CreaseTest d_capped(d.points, d1.normals, d1.one_rings, capped);
+  const CreaseMeasurement dk = d_capped.measure({s2.data(), s2.data() + s2.size()});
+  REQUIRE(dk.measured);
+  CHECK(dk.crease_angle_degrees == Approx(45).margin(5));
 }
 
 TEST_CASE("the crease test is deterministic and rejects bad input") {

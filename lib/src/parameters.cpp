@@ -259,7 +259,7 @@ std::vector<ParameterDescriptor> make_table() {
       {"polish.crease_test_scale", "crease-test-scale", "CreaseTestScale",
        "Crease test scale (spacings, 0 = auto)", "X", kStep7,
        "step 7: the inner scale r of the crease test in local sample spacings (2r is the "
-       "outer); 0 = automatic (2 on clean clouds, 4 or 5 on noisy ones), else at least 1",
+       "outer); 0 = automatic (2 on clean clouds, 3 or 5 on noisy ones), else at least 1",
        "The inner radius of the crease test's fits, in sample spacings. Larger fits see "
        "through more noise but merge creases that lie close together and take short fillets "
        "for creases; 0 chooses it from the noise level.",

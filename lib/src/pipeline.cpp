@@ -181,12 +181,18 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   // segments, where step 7 starts from.
   CreaseTestParameters crease_test;
   // Automatic: the scale follows the normals' own smoothing (their neighbourhood), so
-  // that the fits see the noise averaged out (measured on the curved set, issue 11).
+  // that the fits see the noise averaged out (measured on the curved set, issue 11). With
+  // k-nearest normals the smaller scale 3 keeps more true creases, and the cap at the inner
+  // angle keeps its noise off smooth surfaces (bench/README.md, issue 11, fifth round).
+  const bool k_nearest_normals = step1.normals_used == NormalEstimation::knn_pca &&
+                                 step1.normals_neighbors <= parameters.segmentation.k;
   crease_test.scale_spacings =
       pp.crease_test_scale != 0 ? pp.crease_test_scale
       : step1.normals_used == NormalEstimation::one_ring_pca ? 2.0
       : step1.normals_neighbors > parameters.segmentation.k  ? 5.0
+      : k_nearest_normals                                     ? 3.0
                                                              : 4.0;
+  crease_test.cap_at_inner_angle = pp.crease_test_scale == 0 && k_nearest_normals;
   // Ours (issue 12): the border of the scanned region, dropped from the lines or output.
   DataBorder border;
   if ((pp.enabled && pp.drop_border_lines) || parameters.border_lines) {

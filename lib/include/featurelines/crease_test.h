@@ -22,6 +22,11 @@ struct CreaseTestParameters {
   double scale_spacings = 3;
   /// Each side needs at least this many points at the inner scale for a measurement.
   int min_side_points = 5;
+  /// The crease angle at most the inner angle: the extrapolation to scale 0 lowers a bend's
+  /// angle, and it would raise the angle where the inner fit reads more than the outer,
+  /// which on a noisy smooth surface is noise (doubled) and beside a second crease within 2r
+  /// is that crease. Used with k-nearest normals (bench/README.md, issue 11).
+  bool cap_at_inner_angle = false;
 };
 
 /// What the test measured at one candidate.

@@ -50,7 +50,9 @@ struct PolishParameters {
   bool two_scale_crease_test = true;
   /// The inner scale r of the crease test in local sample spacings (2r is the outer); 0
   /// means automatic, following the normals' neighbourhood: 2 on clean clouds (1-ring
-  /// normals), 4 with k-nearest normals, 5 with 2k-nearest (the noisiest clouds). A fillet
+  /// normals), 3 with k-nearest normals (then the crease angle is capped at the inner
+  /// angle: CreaseTestParameters::cap_at_inner_angle), 5 with 2k-nearest (the noisiest
+  /// clouds), 4 with input normals. A fillet
   /// whose arc is shorter than about 2r looks like a crease; creases closer than about 2r
   /// to each other disturb the outer fit.
   double crease_test_scale = 0;

@@ -202,6 +202,8 @@ CreaseMeasurement CreaseTest::measure(IndexRange seeds) {
   result.outer_angle_degrees = turn_angle(all[0], all[1]);
   result.crease_angle_degrees =
       std::clamp(2 * result.inner_angle_degrees - result.outer_angle_degrees, 0.0, 180.0);
+  if (parameters_.cap_at_inner_angle)
+    result.crease_angle_degrees = std::min(result.crease_angle_degrees, result.inner_angle_degrees);
   const Eigen::Vector3d at = centre - Eigen::Vector3d(origin[0], origin[1], origin[2]);
   double offset = 0;
   for (const PlaneSums& side : inner)
