@@ -122,3 +122,31 @@ TEST_CASE("empty space: a corner of close_gaps off the data loses its edges, how
   CHECK(cut_edges_across_empty_space(segments, points, point_spacing, segment_spacing,
                                      parameters) == 0);
 }
+
+TEST_CASE("empty space: a corner of close_gaps is a point of the surface, an edge may cross a gap") {
+  // The probes along an edge accept a point within twice its spacing (a line crossing a
+  // gap between scan stripes), the corner itself only within 1.75 spacings.
+  const std::vector<Vec3> points = two_rows();
+  const std::vector<double> point_spacing(points.size(), 0.1);
+  const std::vector<double> segment_spacing{0.2, 0.2};
+  LongEdgeParameters parameters;
+  for (const float height : {0.15f, 0.19f}) {
+    INFO("corner " << height << " above the row");
+    FeatureGraph graph({Vec3(0.5f, 0, 0), Vec3(0.7f, 0, 0)});
+    const Index corner = graph.add_slot(Vec3(0.6f, height, 0));
+    graph.add_edge(0, corner);
+    graph.add_edge(corner, 1);
+    const bool off = height > 0.175f;
+    CHECK(cut_edges_across_empty_space(graph, points, point_spacing, segment_spacing,
+                                       parameters) == (off ? 2u : 0u));
+    CHECK(graph.has_edge(0, corner) == !off);
+  }
+  // With the tolerance of the probes (2) the corner 1.9 spacings off stays.
+  parameters.corner_within_spacings = 2;
+  FeatureGraph graph({Vec3(0.5f, 0, 0), Vec3(0.7f, 0, 0)});
+  const Index corner = graph.add_slot(Vec3(0.6f, 0.19f, 0));
+  graph.add_edge(0, corner);
+  graph.add_edge(corner, 1);
+  CHECK(cut_edges_across_empty_space(graph, points, point_spacing, segment_spacing,
+                                     parameters) == 0);
+}

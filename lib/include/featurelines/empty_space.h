@@ -43,6 +43,8 @@ class SampledSpace {
   /// Whether every point of the segment a-b, probed every `step`, is sampled (has a point
   /// within twice that point's spacing, or within `reach`).
   bool segment_is_sampled(const Vec3& a, const Vec3& b, double step, double reach = 0) const;
+  /// Whether the point q has a point within `spacings` times that point's spacing.
+  bool point_is_sampled(const Vec3& q, double spacings) const;
 
  private:
   struct Tree;
@@ -62,13 +64,20 @@ struct LongEdgeParameters {
   /// An edge longer than this many 1-ring spacings of its coarser end goes even over the
   /// surface (0: none): on noisy clouds such edges are mostly false lines across a face.
   double remove_beyond = 0;
+  /// A vertex that is no segment (a corner of close_gaps, where two rays meet) must itself
+  /// lie within this many point spacings of the data, else its edges go: a corner is a
+  /// point of the surface, while an edge may cross a gap between scan stripes (its probes
+  /// allow 2). Measured: bench/README.md (issue 11, fifth round).
+  double corner_within_spacings = 1.75;
 };
 
 /// Removes every long edge that crosses empty space (see SampledSpace: probed every local
 /// spacing, reach `factor` / 2 1-ring spacings of its coarser end) and, when asked, splits
 /// the others (new vertex slots at their positions). An edge with an end that is no
 /// segment (a corner slot of close_gaps, which may lie off the data) is probed whatever
-/// its length, without the reach. Returns the number of edges removed.
+/// its length, without the reach, and goes when that end lies farther than
+/// `corner_within_spacings` point spacings from the data. Returns the number of edges
+/// removed.
 std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<Vec3>& points,
                                          const std::vector<double>& point_spacing,
                                          const std::vector<double>& segment_spacing,

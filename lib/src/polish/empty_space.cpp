@@ -128,6 +128,18 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
 
 SampledSpace::~SampledSpace() = default;
 
+bool SampledSpace::point_is_sampled(const Vec3& q, double spacings) const {
+  if (tree_->ids.empty()) return false;
+  const float query[3] = {q[0], q[1], q[2]};
+  std::uint32_t nearest = 0;
+  double d2 = 0;
+  nanoflann::KNNResultSet<double, std::uint32_t> result(1);
+  result.init(&nearest, &d2);
+  tree_->index.findNeighbors(result, query, nanoflann::SearchParams());
+  const double within = spacings * spacing_[tree_->ids[nearest]];
+  return d2 <= within * within;
+}
+
 bool SampledSpace::segment_is_sampled(const Vec3& a, const Vec3& b, double step,
                                       double reach) const {
   if (tree_->ids.empty()) return false;
@@ -220,7 +232,13 @@ std::size_t cut_edges_across_empty_space(FeatureGraph& graph, const std::vector<
     const SampledSpace space(points, point_spacing, boxes);
     for (const Candidate& c : candidates) {
       const Edge& e = c.edge;
-      if (space.segment_is_sampled(positions[e.first], positions[e.second], c.local, c.reach)) {
+      bool corner_off = false;
+      for (Index v : {e.first, e.second})
+        corner_off = corner_off || (v >= segment_spacing.size() &&
+                                    !space.point_is_sampled(positions[v],
+                                                            parameters.corner_within_spacings));
+      if (!corner_off &&
+          space.segment_is_sampled(positions[e.first], positions[e.second], c.local, c.reach)) {
         if (parameters.split_sampled && c.long_edge) {
           split.push_back(e);
           split_local.push_back(c.local);
