@@ -91,9 +91,10 @@ std::vector<ParameterDescriptor> make_table() {
        FEATURELINES_WHOLE_FIELD(segmentation.normals)},
       {"segmentation.noise_threshold", "noise-threshold", "NoiseThreshold", "Noise threshold",
        "X", kStep1,
-       "auto normals: noise level (plane-fit residual / neighbour distance) above which a "
-       "cloud is noisy and the k nearest give the normals",
-       "For automatic normals: the noise level (plane-fit residual per neighbour distance) "
+       "auto normals: noise level (lower quartile of the plane-fit residual / neighbour "
+       "distance) above which a cloud is noisy and the k nearest give the normals",
+       "For automatic normals: the noise level (the lower quartile of the plane-fit residual "
+       "per neighbour distance) "
        "above which k nearest neighbours PCA is used. Raising it keeps the sharper 1-ring "
        "normals on noisier clouds.",
        kReal, 0, 10, false, kAdvanced, {},
