@@ -166,8 +166,9 @@ double quantile_of_known(std::vector<double>& values, double q, double none) {
 
 /// The noise level is the lower quartile of the residuals, not their median: where a
 /// neighbourhood spans a thread, a thin wall or a small radius, the residual measures that
-/// shape, and on detailed parts such neighbourhoods are half of them (clean ABC parts:
-/// median 0.21-0.28, lower quartile 0.02-0.03; pure noise: quartile / median 0.81-0.85).
+/// shape, and on detailed parts such neighbourhoods are half of them (clean ABC 49 and
+/// 7681: median 0.21-0.23, lower quartile 0.02-0.03; pure noise: quartile / median
+/// 0.81-0.85).
 constexpr double kNoiseQuantile = 0.25;
 
 struct CloudShape {
