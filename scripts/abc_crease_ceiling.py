@@ -12,7 +12,6 @@ output within tau of a sharp curve, R = share of the sharp curves within tau of 
 output). Needs Debian's python3-numpy, python3-scipy and python3-yaml.
 """
 import argparse
-import collections
 import csv
 import os
 import sys
@@ -22,7 +21,7 @@ import yaml
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from abc_line_classes import read_obj, sample_edges  # noqa: E402
+from abc_line_classes import edge_dihedrals, read_obj, sample_edges  # noqa: E402
 
 
 def main():
@@ -42,19 +41,11 @@ def main():
             if curve["sharp"]:
                 vi = curve["vert_indices"]
                 sharp |= {(min(p, q), max(p, q)) for p, q in zip(vi, vi[1:])}
-        normal = np.cross(vertices[faces[:, 1]] - vertices[faces[:, 0]],
-                          vertices[faces[:, 2]] - vertices[faces[:, 0]])
-        normal /= np.linalg.norm(normal, axis=1)[:, None] + 1e-300
-        faces_of = collections.defaultdict(list)
-        for fi, f in enumerate(faces):
-            for k in range(3):
-                p, q = f[k], f[(k + 1) % 3]
-                faces_of[(min(p, q), max(p, q))].append(fi)
+        dihedral = edge_dihedrals(vertices, faces)
         t = tau["abc%d" % model]
         truth = sample_edges(vertices, sorted(sharp), t / 10)
         for angle in [float(x) for x in a.angles.split(",")]:
-            creases = [e for e, fs in faces_of.items() if len(fs) == 2 and np.degrees(
-                np.arccos(np.clip(normal[fs[0]] @ normal[fs[1]], -1, 1))) >= angle]
+            creases = [e for e, d in dihedral.items() if d is not None and d >= angle]
             output = sample_edges(vertices, creases, t / 10)
             p = (cKDTree(truth).query(output)[0] <= t).mean()
             r = (cKDTree(output).query(truth)[0] <= t).mean()

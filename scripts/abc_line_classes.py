@@ -38,6 +38,22 @@ def read_obj(path):
     return np.array(vertices), edges, np.array(faces, dtype=int)
 
 
+def edge_dihedrals(vertices, faces):
+    """Each mesh edge (a, b), a < b: the angle in degrees between its two faces' normals,
+    None where it has not exactly two faces."""
+    normal = np.cross(vertices[faces[:, 1]] - vertices[faces[:, 0]],
+                      vertices[faces[:, 2]] - vertices[faces[:, 0]])
+    normal /= np.linalg.norm(normal, axis=1)[:, None] + 1e-300
+    faces_of = collections.defaultdict(list)
+    for fi, f in enumerate(faces):
+        for k in range(3):
+            p, q = f[k], f[(k + 1) % 3]
+            faces_of[(min(p, q), max(p, q))].append(fi)
+    return {e: (np.degrees(np.arccos(np.clip(normal[fs[0]] @ normal[fs[1]], -1, 1)))
+                if len(fs) == 2 else None)
+            for e, fs in faces_of.items()}
+
+
 def sample_edges(vertices, edges, step):
     pts = []
     for a, b in edges:
@@ -76,18 +92,9 @@ def main():
         vi = c["vert_indices"]
         for p, q in zip(vi, vi[1:]):
             on_curve[(min(p, q), max(p, q))] = c["sharp"]
-    fn = np.cross(mv[mf[:, 1]] - mv[mf[:, 0]], mv[mf[:, 2]] - mv[mf[:, 0]])
-    fn /= np.linalg.norm(fn, axis=1)[:, None] + 1e-300
-    faces_of = collections.defaultdict(list)
-    for fi, f in enumerate(mf):
-        for k in range(3):
-            p, q = f[k], f[(k + 1) % 3]
-            faces_of[(min(p, q), max(p, q))].append(fi)
     sharp, smooth, facet = [], [], []
     smooth_by_dihedral = collections.defaultdict(float)
-    for e, fs in faces_of.items():
-        dihedral = (np.degrees(np.arccos(np.clip(fn[fs[0]] @ fn[fs[1]], -1, 1)))
-                    if len(fs) == 2 else None)
+    for e, dihedral in edge_dihedrals(mv, mf).items():
         if e in on_curve:
             (sharp if on_curve[e] else smooth).append(e)
             if not on_curve[e] and dihedral is not None:

@@ -47,6 +47,9 @@ class SampledSpace {
   bool point_is_sampled(const Vec3& q, double spacings) const;
 
  private:
+  /// Whether the point nearest to q lies within max(reach, spacings x its spacing) of it
+  /// (the tree holds at least one point).
+  bool within(const Vec3& q, double spacings, double reach) const;
   struct Tree;
   const std::vector<Vec3>& points_;
   const std::vector<double>& spacing_;

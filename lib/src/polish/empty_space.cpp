@@ -128,16 +128,19 @@ SampledSpace::SampledSpace(const std::vector<Vec3>& points,
 
 SampledSpace::~SampledSpace() = default;
 
-bool SampledSpace::point_is_sampled(const Vec3& q, double spacings) const {
-  if (tree_->ids.empty()) return false;
+bool SampledSpace::within(const Vec3& q, double spacings, double reach) const {
   const float query[3] = {q[0], q[1], q[2]};
   std::uint32_t nearest = 0;
   double d2 = 0;
   nanoflann::KNNResultSet<double, std::uint32_t> result(1);
   result.init(&nearest, &d2);
   tree_->index.findNeighbors(result, query, nanoflann::SearchParams());
-  const double within = spacings * spacing_[tree_->ids[nearest]];
-  return d2 <= within * within;
+  const double limit = std::max(reach, spacings * spacing_[tree_->ids[nearest]]);
+  return d2 <= limit * limit;
+}
+
+bool SampledSpace::point_is_sampled(const Vec3& q, double spacings) const {
+  return !tree_->ids.empty() && within(q, spacings, 0.0);
 }
 
 bool SampledSpace::segment_is_sampled(const Vec3& a, const Vec3& b, double step,
@@ -147,15 +150,7 @@ bool SampledSpace::segment_is_sampled(const Vec3& a, const Vec3& b, double step,
   const int probes = std::max(1, int(std::ceil(length / std::max(step, 1e-300))));
   for (int s = 0; s <= probes; ++s) {
     const float t = float(s) / float(probes);
-    const Vec3 q = a + (b - a) * t;
-    const float query[3] = {q[0], q[1], q[2]};
-    std::uint32_t nearest = 0;
-    double d2 = 0;
-    nanoflann::KNNResultSet<double, std::uint32_t> result(1);
-    result.init(&nearest, &d2);
-    tree_->index.findNeighbors(result, query, nanoflann::SearchParams());
-    const double within = std::max(reach, 2 * spacing_[tree_->ids[nearest]]);
-    if (d2 > within * within) return false;
+    if (!within(a + (b - a) * t, 2.0, reach)) return false;
   }
   return true;
 }

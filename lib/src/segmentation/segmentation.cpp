@@ -176,11 +176,10 @@ struct CloudShape {
   double spread_ratio = 1;  ///< median spread ratio (1 without any)
 };
 
-/// The medians of the sample points' shapes (input indices 0, 16, 32, ...), read where
+/// The shape of the cloud from its sample points (input indices 0, 16, 32, ...), read where
 /// the points are stored: input point i at position[i] (null: the identity). The values
 /// do not depend on the storage order nor on the thread count.
-
-CloudShape median_shape(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
+CloudShape cloud_shape(const std::vector<Vec3>& points, const IndexLists& k_neighbors,
                         const Index* position) {
   const std::size_t samples = (points.size() + kNoiseSampleStride - 1) / kNoiseSampleStride;
   std::vector<double> residual(samples), ratio(samples);
@@ -198,12 +197,40 @@ CloudShape median_shape(const std::vector<Vec3>& points, const IndexLists& k_nei
   return cloud;
 }
 
+/// The values of the points in storage order (position s holds input point order[s]).
+template <class T>
+std::vector<T> to_storage_order(const std::vector<T>& in_input_order,
+                                const std::vector<Index>& order) {
+  std::vector<T> stored;
+  detail::reserve_large(stored, order.size());
+  stored.resize(order.size());
+  const std::int64_t count = std::int64_t(order.size());
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+  for (std::int64_t s = 0; s < count; ++s)
+    stored[std::size_t(s)] = in_input_order[order[std::size_t(s)]];
+  return stored;
+}
+
+/// Back to the input order: read in storage order and written where they go (the reads
+/// stay sequential and the scattered writes do not wait on each other).
+template <class T>
+std::vector<T> to_input_order(const std::vector<T>& stored, const std::vector<Index>& order) {
+  std::vector<T> in_input_order;
+  detail::reserve_large(in_input_order, order.size());
+  in_input_order.resize(order.size());
+  const std::int64_t count = std::int64_t(order.size());
+#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
+  for (std::int64_t s = 0; s < count; ++s)
+    in_input_order[order[std::size_t(s)]] = stored[std::size_t(s)];
+  return in_input_order;
+}
+
 }  // namespace
 
 double estimate_noise_level(const std::vector<Vec3>& points, const IndexLists& k_neighbors) {
   if (k_neighbors.size() != points.size())
     throw InvalidInput("estimate_noise_level: one neighbour list per point is needed");
-  return median_shape(points, k_neighbors, nullptr).noise_level;
+  return cloud_shape(points, k_neighbors, nullptr).noise_level;
 }
 
 std::vector<double> point_spacing(const std::vector<Vec3>& points, const IndexLists& one_rings) {
@@ -247,10 +274,8 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     order.resize(n);
     std::iota(order.begin(), order.end(), Index(0));
   }
-  std::vector<Vec3> sorted = detail::large_vector<Vec3>(n, Vec3(0, 0, 0));
+  std::vector<Vec3> sorted = to_storage_order(points, order);
   const std::int64_t count = std::int64_t(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t i = 0; i < count; ++i) sorted[std::size_t(i)] = points[order[std::size_t(i)]];
   std::vector<Index> position = detail::large_vector<Index>(n);  // input index -> position
 #pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
   for (std::int64_t i = 0; i < count; ++i) position[order[std::size_t(i)]] = Index(i);
@@ -262,7 +287,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     IndexLists k_neighbors =
         detail::k_nearest_neighbors_ranked(sorted, parameters.k, order.data());
     // The noise level and the spread ratio come from the same sample neighbourhoods.
-    const CloudShape shape = median_shape(sorted, k_neighbors, position.data());
+    const CloudShape shape = cloud_shape(sorted, k_neighbors, position.data());
     result.spread_ratio = shape.spread_ratio;
     bool lists_changed = false;  // the noise level is measured on the lists as changed here
     result.k_used = parameters.k;
@@ -289,16 +314,13 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
         k_neighbors = without_outliers(k_neighbors, sorted_outlier);
         lists_changed = true;
       }
-      result.is_outlier.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-      for (std::int64_t i = 0; i < count; ++i)
-        result.is_outlier[order[std::size_t(i)]] = sorted_outlier[std::size_t(i)];
+      result.is_outlier = to_input_order(sorted_outlier, order);
     }
     // The noise as the nearest neighbours see it (before they are completed across scan
     // lines: the points of the next line are farther and would dilute it).
     if (parameters.normals == NormalEstimation::automatic)
       result.noise_level = lists_changed
-                               ? median_shape(sorted, k_neighbors, position.data()).noise_level
+                               ? cloud_shape(sorted, k_neighbors, position.data()).noise_level
                                : shape.noise_level;
     if (parameters.adapt_to_scan_lines) {
       // Ours: where the neighbours are one scan line, half of them come from the next ones.
@@ -308,10 +330,7 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
     report(0.40, "1-rings");
     std::vector<char> sorted_hull;
     sorted_rings = detail::one_ring_neighborhoods_ranked(sorted, k_neighbors, order.data(), &sorted_hull);
-    result.on_hull.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-    for (std::int64_t i = 0; i < count; ++i)
-      result.on_hull[order[std::size_t(i)]] = sorted_hull[std::size_t(i)];
+    result.on_hull = to_input_order(sorted_hull, order);
     report(0.70, "normals");
     result.normals_used = parameters.normals;
     if (parameters.normals == NormalEstimation::automatic) {
@@ -355,14 +374,8 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
                            std::to_string(int(parameters.normals)));
     }
   }
-  {
-    // In storage order the 1-rings' points are near each other in memory.
-    const std::vector<double> sorted_spacing = point_spacing(sorted, sorted_rings);
-    result.point_spacing = detail::large_vector<double>(n, 0.0);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-    for (std::int64_t i = 0; i < count; ++i)
-      result.point_spacing[std::size_t(i)] = sorted_spacing[position[std::size_t(i)]];
-  }
+  // In storage order the 1-rings' points are near each other in memory.
+  result.point_spacing = to_input_order(point_spacing(sorted, sorted_rings), order);
   std::vector<Vec3>().swap(sorted);
 
   // Back to the input order: list of input point i = the list at position[i], entries
@@ -386,28 +399,15 @@ FirstOrderSegmentation segment_point_cloud(const std::vector<Vec3>& points,
   // The growing runs in storage order too (its rows, seeds and queue follow the input
   // order, see grow_regions_ranked), on normals in storage order.
   if (result.normals_used == NormalEstimation::input) {
-    detail::reserve_large(sorted_normals, n);
-    sorted_normals.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-    for (std::int64_t i = 0; i < count; ++i)
-      sorted_normals[std::size_t(i)] = result.normals[order[std::size_t(i)]];
+    sorted_normals = to_storage_order(result.normals, order);
   } else {
-    detail::reserve_large(result.normals, n);
-    result.normals.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-    for (std::int64_t s = 0; s < count; ++s)
-      result.normals[order[std::size_t(s)]] = sorted_normals[std::size_t(s)];
+    result.normals = to_input_order(sorted_normals, order);
   }
   report(0.80, "region growing");
   Segmentation grown = detail::grow_regions_ranked(sorted_rings, sorted_normals, parameters,
                                                    order.data(), position.data());
   result.segmentation.segment_size = std::move(grown.segment_size);
-  detail::reserve_large(result.segmentation.segment_of_point, n);
-  result.segmentation.segment_of_point.resize(n);
-#pragma omp parallel for schedule(static) if (count > detail::parallel_minimum())
-  for (std::int64_t s = 0; s < count; ++s)
-    result.segmentation.segment_of_point[order[std::size_t(s)]] =
-        grown.segment_of_point[std::size_t(s)];
+  result.segmentation.segment_of_point = to_input_order(grown.segment_of_point, order);
   return result;
 }
 
