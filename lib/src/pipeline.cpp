@@ -184,12 +184,15 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
   // that the fits see the noise averaged out (measured on the curved set, issue 11). With
   // k-nearest normals the smaller scale 3 keeps more true creases, and the cap at the inner
   // angle keeps its noise off smooth surfaces (bench/README.md, issue 11, fifth round).
-  const bool k_nearest_normals = step1.normals_used == NormalEstimation::knn_pca &&
-                                 step1.normals_neighbors <= parameters.segmentation.k;
+  // Wide: averaged over more than k neighbours (the 2k nearest of the noisiest clouds, or
+  // the 2k lists of scan lines).
+  const bool knn_normals = step1.normals_used == NormalEstimation::knn_pca;
+  const bool wide_normals = knn_normals && step1.normals_neighbors > parameters.segmentation.k;
+  const bool k_nearest_normals = knn_normals && !wide_normals;
   crease_test.scale_spacings =
       pp.crease_test_scale != 0 ? pp.crease_test_scale
       : step1.normals_used == NormalEstimation::one_ring_pca ? 2.0
-      : step1.normals_neighbors > parameters.segmentation.k  ? 5.0
+      : wide_normals                                         ? 5.0
       : k_nearest_normals                                     ? 3.0
                                                              : 4.0;
   crease_test.cap_at_inner_angle = pp.crease_test_scale == 0 && k_nearest_normals;
@@ -209,7 +212,8 @@ Result run_algorithm_1(const std::vector<Vec3>& points, const Parameters& parame
                                 parameters.min_crease_angle_degrees,
                                 crease_test,
                                 cleaning,
-                                &border};
+                                &border,
+                                !wide_normals};
     PolishReport polished;
     graph = polish(std::move(graph), context, pp, polished);
     crease_angles = std::move(polished.crease_angles);

@@ -115,6 +115,9 @@ struct PolishContext {
   CleanUpParameters clean_up;
   /// The data border, needed with PolishParameters::drop_border_lines only.
   const DataBorder* border = nullptr;
+  /// RefinementParameters::crease_test_decides, resolved with the scale: off where step 1's
+  /// normals average more than k neighbours (the noisiest clouds).
+  bool crease_test_decides = true;
 };
 
 /// What step 7 measured besides the graph.

@@ -38,9 +38,10 @@ struct RefinementParameters {
   /// planes) stays without the check of min_crease_angle_degrees between the planes of its
   /// two best-supported large segments. On curved parts that check is wrong where two large
   /// segments of one cylinder or plane (near parallel) outnumber the face across the
-  /// crease. polish sets it where step 1's normals are 1-ring or k-nearest; with 2k-nearest
-  /// normals (the noisiest clouds) the test's measurements are disturbed (thin walls within
-  /// its outer scale) and both checks apply.
+  /// crease. The pipeline sets it (PolishContext::crease_test_decides) where step 1's
+  /// normals are 1-ring or k-nearest; with normals over more than k neighbours (the
+  /// noisiest clouds) the test's measurements are disturbed (thin walls within its outer
+  /// scale) and both checks apply.
   bool crease_test_decides = false;
   CreaseTestParameters crease_test;
 };

@@ -210,11 +210,9 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
   refinement.two_scale_crease_test = parameters.two_scale_crease_test;
   refinement.crease_test = context.crease_test;
   // Measured (bench/README.md, issue 11): where the normals are 1-ring or k-nearest the
-  // two-scale angle alone decides on a clear crease; with 2k-nearest normals (the noisiest
+  // two-scale angle alone decides on a clear crease; with wider normals (the noisiest
   // clouds) the planes' check of refine_vertices stays for every vertex.
-  const FirstOrderSegmentation& step1 = context.step1;
-  refinement.crease_test_decides = step1.normals_used != NormalEstimation::knn_pca ||
-                                   step1.normals_neighbors <= step1.k_used;
+  refinement.crease_test_decides = context.crease_test_decides;
   refine_vertices(graph, context.points, context.step1, context.g_all, refinement,
                   &report.crease_angles);
   const double merge_radius = parameters.merge_radius_factor * median_edge_length(graph);
