@@ -1,6 +1,6 @@
 // Step 7, item 4 (close_gaps.h): line ends joined directly, through a new corner or to the
-// middle of a line (a T-junction), within max_gap and max_angle_degrees only; and
-// median_edge_length, the scale of the gaps.
+// middle of a line (a T-junction), within max_gap and max_angle_degrees only; tails lying
+// on another line cut back; and median_edge_length, the scale of the gaps.
 #include "featurelines/close_gaps.h"
 #include "featurelines/errors.h"
 #include "graph_fixtures.h"
@@ -102,6 +102,50 @@ TEST_CASE("close gaps: an end whose ray hits the middle of a line joins it (T-ju
   CHECK(r.edges() == sorted(concat(g.edges(), path({5, 13}))));
   CHECK(r.degree(5) == 3);
   CHECK(r.slot_count() == 14);
+}
+
+TEST_CASE("close gaps: a tail lying on another line is cut back and its line joins at the corner") {
+  // Line 0..10 turns at the corner 6 = origin: up the z axis from (0,0,-6), then along -y
+  // to (0,-4,0). Chain 11..16 comes along the x axis from (6,0,0) to (1,0,0), then its
+  // tail 17..19 = (0,0,-1.5), (0,0,-2.5), (0,0,-3.5) lies on the first line's edges: the
+  // end 19 points along that line, so no join takes it (as near a cube's corner, where a
+  // chain's last vertices took the next crease).
+  std::vector<Vec3> positions(20);
+  put_line(positions, 0, 7, P(0, 0, -6), P(0, 0, 1));
+  put_line(positions, 7, 4, P(0, -1, 0), P(0, -1, 0));
+  put_line(positions, 11, 6, P(6, 0, 0), P(-1, 0, 0));
+  positions[17] = P(0, 0, -1.5);
+  positions[18] = P(0, 0, -2.5);
+  positions[19] = P(0, 0, -3.5);
+  const std::vector<Edge> line = path_range(0, 10), chain = path_range(11, 16);
+  const FeatureGraph g = make_graph(positions, concat(line, concat(chain, path({16, 17, 18, 19}))));
+  GapClosingParameters parameters;
+  parameters.max_gap = 2.0;
+  SECTION("doubled_tail_radius 0.5: the tail goes, the chain's new end 16 joins the corner") {
+    parameters.doubled_tail_radius = 0.5;
+    const FeatureGraph r = close_gaps(g, parameters);
+    CHECK(r.edges() == sorted(concat(line, concat(chain, path({16, 6})))));
+    CHECK_FALSE(r.has_vertex(17));
+    CHECK_FALSE(r.has_vertex(18));
+    CHECK_FALSE(r.has_vertex(19));
+    CHECK(r.degree(6) == 3);
+  }
+  SECTION("doubled_tail_radius 0: the tail stays, the end open") {
+    const FeatureGraph r = close_gaps(g, parameters);
+    CHECK(r.edges() == g.edges());
+    CHECK(r.degree(19) == 1);
+  }
+  SECTION("a tail off the other line by more than the radius stays") {
+    parameters.doubled_tail_radius = 0.5;
+    std::vector<Vec3> off = positions;
+    off[17] = P(0.8, 0, -1.5);
+    off[18] = P(0.8, 0, -2.5);
+    off[19] = P(0.8, 0, -3.5);
+    const FeatureGraph r = close_gaps(make_graph(off, g.edges()), parameters);
+    CHECK(r.has_vertex(17));
+    CHECK(r.has_vertex(18));
+    CHECK(r.has_vertex(19));
+  }
 }
 
 TEST_CASE("close gaps: two chains side by side pointing away from each other stay apart") {

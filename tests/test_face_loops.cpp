@@ -191,15 +191,12 @@ TEST_CASE("face loops: the lines found on a sampled cube bound its six faces") {
   CHECK(face_loops(result.lines) == face_loops(result.lines));  // deterministic
 }
 
-// Known regression (issue 11): next to a corner the crease test's outer fit sees a third
-// face and fails a vertex or two of a crease. Such a gap stays where the crease goes on
-// beyond it (the 20k-point cube of the quality bench closes 6 of 6), but at 8000 points
-// one face loop of this cube still runs across a corner: the x-edge's chain bends down
-// onto the z-edge for its last two vertices and ends on it, 0.45 median edges from that
-// chain and 1.7 below the corner, pointing along it (so gap closing, which joins an end
-// only to a line it crosses, leaves it). Keeping the test's fits off the third face
-// closes it but costs elsewhere (bench/README, sixth round). Kept visible until it closes.
-TEST_CASE("face loops: with the defaults, the sampled cube's six faces", "[!mayfail]") {
+// With the defaults (the crease test on): next to a corner the test's outer fit sees a
+// third face and can fail a vertex or two of a crease. On this cube the x-edge's chain
+// then bent down onto the z-edge for its last two vertices and ended on it, pointing
+// along it, so one face loop ran across the corner; gap closing now cuts such a tail back
+// (close_gaps.h) and joins the chain at the corner.
+TEST_CASE("face loops: with the defaults, the sampled cube's six faces") {
   const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 8000, 7);
   const Result result = extract_feature_lines(points, {});
   std::set<std::pair<int, int>> faces;

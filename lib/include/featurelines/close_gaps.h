@@ -6,7 +6,10 @@
 // of each other, so the loops stay open. This step joins line ends by their direction:
 // two ends that face each other are joined directly, two ends whose rays meet are joined
 // through a new corner vertex at the meeting point, and an end whose ray hits another
-// line is joined to it (a T-junction, as where a third crease meets a corner).
+// line is joined to it (a T-junction, as where a third crease meets a corner). Before
+// that last join, a tail of a few vertices lying on another line (a chain's end that took
+// the next crease's place near a corner, pointing along it) is cut back, so the end it
+// leaves can join the other line there.
 #pragma once
 
 #include "featurelines/feature_graph.h"
@@ -23,6 +26,9 @@ struct GapClosingParameters {
   double max_angle_degrees = 40.0;
   /// Number of edges back from an end over which its direction is measured.
   int direction_edges = 3;
+  /// The vertices at a line's end within this distance of another line's edge are cut
+  /// back before the joins (absolute length; 0 = none).
+  double doubled_tail_radius = 0.0;
 };
 
 /// Closes gaps between line ends (vertices of degree 1). New corner vertices are appended

@@ -39,6 +39,11 @@ struct PolishParameters {
   /// Item 4: line ends closer than this factor times the median edge length are joined by
   /// direction. 0 disables gap closing.
   double gap_closing_factor = 6.0;
+  /// Item 4: before the joins of an end to another line, the vertices at a line's end
+  /// within this factor times the median edge of another line's edge are cut back (near a
+  /// corner a chain's last vertices can take the next crease's place, pointing along it).
+  /// 0 = none.
+  double doubled_tail_factor = 0.5;
   /// Item 6: a degree-2 vertex near a junction whose two edges meet at less than this angle
   /// (degrees) is a spike and goes.
   double max_spike_angle_degrees = 60.0;

@@ -67,6 +67,83 @@ void mark_near(const FeatureGraph& g, Index p, int hops, std::vector<Index>& mar
       [](Index) {});
 }
 
+// Distance from x to the segment [a, b].
+double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double length2 = ab.sqrnorm();
+  const double t = length2 > 0 ? std::clamp(double((x - a) | ab) / length2, 0.0, 1.0) : 0.0;
+  return (x - (a + ab * float(t))).norm();
+}
+
+// Between the phases: the vertices at a line's end that lie on another line (within `radius` of one
+// of its edges) are cut back to where the line leaves it. Such a tail is the crease of
+// the other line, taken by this one's last vertices near a corner; it points along the
+// other line, so no join by direction would take it, and the end it leaves behind, where
+// this line's own crease stops, is the one to join.
+std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int exclusion_hops) {
+  if (!(radius > 0)) return 0;
+  const std::vector<Vec3>& positions = graph.positions();
+  std::vector<Index> ends;
+  for (Index v : graph.vertices())
+    if (graph.degree(v) == 1) ends.push_back(v);
+  if (ends.empty()) return 0;
+  // The edges sorted by their smaller x; a vertex's candidates start within the longest
+  // edge's reach of it.
+  struct SortedEdge {
+    float min_x, max_x;
+    Index a, b;
+  };
+  std::vector<SortedEdge> edges;
+  float longest = 0;
+  for (const Edge& e : graph.edges()) {
+    const Vec3 &a = positions[e.first], &b = positions[e.second];
+    edges.push_back({std::min(a[0], b[0]), std::max(a[0], b[0]), e.first, e.second});
+    longest = std::max(longest, edges.back().max_x - edges.back().min_x);
+  }
+  std::sort(edges.begin(), edges.end(), [](const SortedEdge& u, const SortedEdge& v) {
+    return std::tie(u.min_x, u.a, u.b) < std::tie(v.min_x, v.a, v.b);
+  });
+  std::vector<Index> mark(graph.slot_count(), kNone), frontier;
+  const auto on_other_line = [&](Index v, Index stamp) {
+    const Vec3& x = positions[v];
+    auto it = std::lower_bound(edges.begin(), edges.end(), double(x[0]) - radius - longest,
+                               [](const SortedEdge& e, double value) { return e.min_x < value; });
+    for (; it != edges.end() && it->min_x <= x[0] + radius; ++it) {
+      if (it->max_x < x[0] - radius) continue;
+      if (mark[it->a] == stamp || mark[it->b] == stamp) continue;  // its own line
+      if (distance_to_segment(x, positions[it->a], positions[it->b]) <= radius) return true;
+    }
+    return false;
+  };
+  // Decided on the graph as it is, then cut: the result does not depend on the ends' order.
+  std::vector<Index> cut;
+  for (Index p : ends) {
+    mark_near(graph, p, exclusion_hops, mark, p, frontier);
+    // At most max_tail vertices (well inside the marked part of its own line); a longer
+    // run along another line is a doubled line, not a tail, and is left to the merging.
+    const int max_tail = exclusion_hops / 2;
+    Index previous = kNone, current = p;
+    std::vector<Index> tail;
+    while (on_other_line(current, p)) {
+      tail.push_back(current);
+      Index next = kNone;
+      for (Index w : graph.neighbors(current))
+        if (w != previous) next = w;
+      if (next == kNone || graph.degree(next) != 2) break;
+      previous = current;
+      current = next;
+      if (int(tail.size()) == max_tail) {
+        if (on_other_line(current, p)) tail.clear();
+        break;
+      }
+    }
+    cut.insert(cut.end(), tail.begin(), tail.end());
+  }
+  for (Index v : cut)
+    if (graph.has_vertex(v)) graph.remove_vertex(v);
+  return cut.size();
+}
+
 }  // namespace
 
 double median_edge_length(const FeatureGraph& graph) {
@@ -139,6 +216,19 @@ FeatureGraph close_gaps(FeatureGraph graph, const GapClosingParameters& paramete
     } else {
       graph.add_edge(c.p, c.q);
     }
+  }
+
+  // The tails that lie on another line, often one that phase 1 has just joined; the ends
+  // they leave join in phase 2. Phase 2 takes the ends and their directions on the graph
+  // as phase 1 and the cut left it.
+  cut_doubled_tails(graph, parameters.doubled_tail_radius, exclusion_hops);
+  {
+    ends.clear();
+    for (Index v : graph.vertices())
+      if (graph.degree(v) == 1) ends.push_back(v);
+    direction.assign(graph.slot_count(), Vec3(0, 0, 0));
+    for (Index p : ends)
+      direction[p] = end_direction(graph, positions, p, parameters.direction_edges);
   }
 
   // Phase 2: an end whose ray hits another line joins its nearest vertex there.

@@ -220,6 +220,7 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
   graph = break_short_cycles(std::move(graph), parameters.max_short_cycle_edges);
   GapClosingParameters closing;
   closing.max_gap = parameters.gap_closing_factor * median_edge_length(graph);
+  closing.doubled_tail_radius = parameters.doubled_tail_factor * median_edge_length(graph);
   graph = close_gaps(std::move(graph), closing);
   cut_long_edges(long_edges);
   graph = clean_up(std::move(graph), cleaning);
