@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <vector>
@@ -201,4 +202,18 @@ TEST_CASE("face loops: with the defaults, the sampled cube's six faces") {
   const Result result = extract_feature_lines(points, {});
   std::set<std::pair<int, int>> faces;
   CHECK(cube_faces_bounded(result.lines, faces) == 6);
+}
+
+// The corners on other samplings: a junction of three creases' chains often sat a spacing
+// or two along one of them, and the loop of a face that crease does not bound ran through
+// it. Of the seeds 1 to 16 at 8000 points, 10 bounded all six faces before the tail cut
+// and place_junctions_at_corners, 11 with the cut, 13 with both (bench/README).
+TEST_CASE("face loops: with the defaults, the cube's faces on sixteen samplings") {
+  int bounded = 0;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    const std::vector<Vec3> points = tools::sample_surface(tools::make_cube().mesh, 8000, seed);
+    std::set<std::pair<int, int>> faces;
+    bounded += cube_faces_bounded(extract_feature_lines(points, {}).lines, faces) == 6 ? 1 : 0;
+  }
+  CHECK(bounded >= 12);
 }

@@ -1,5 +1,6 @@
 // Step 7 (ours) composed, and its graph items of polish.h: merge_close_vertices,
-// break_short_cycles, remove_spikes_at_junctions, slide_junctions_to_corners and polish().
+// break_short_cycles, remove_spikes_at_junctions, slide_junctions_to_corners,
+// place_junctions_at_corners and polish().
 // close_gaps and refine_vertices have their own files.
 #include "featurelines/clean_up.h"
 #include "featurelines/empty_space.h"
@@ -201,6 +202,84 @@ TEST_CASE("slide junctions: a perpendicular T and a chain through the corner sta
   const std::vector<Vec3> positions = {P(-1, 0), P(0, 0), P(1, 0), P(0, 2), P(0, 1)};
   const FeatureGraph g = make_graph(positions, concat(path({0, 1, 2}), path({3, 4, 1})));
   CHECK(slide_junctions_to_corners(g).edges() == g.edges());
+}
+
+// ---------------------------------------------------------------------------------------
+// place_junctions_at_corners
+
+namespace {
+
+// Creases along +x, +y and +z from the origin, sampled at 1, 2, ..., 7; their chains are
+// joined at the junction 0, placed at `junction`, through each chain's vertex at 1.
+// Vertex 1 + 7 c + i is chain c's vertex at i + 1.
+FeatureGraph three_creases(const Vec3& junction, const Vec3& z_offset = Vec3(0, 0, 0)) {
+  std::vector<Vec3> positions(22);
+  positions[0] = junction;
+  put_line(positions, 1, 7, P(1, 0, 0), P(1, 0, 0));
+  put_line(positions, 8, 7, P(0, 1, 0), P(0, 1, 0));
+  put_line(positions, 15, 7, P(0, 0, 1) + z_offset, P(0, 0, 1));
+  return make_graph(positions, concat(concat(path_range(0, 7), path({0, 8})),
+                                      concat(path_range(8, 14), concat(path({0, 15}), path_range(15, 21)))));
+}
+
+}  // namespace
+
+TEST_CASE("place junctions: a junction along one crease moves into the corner") {
+  // The junction sits 1.5 along x; the three creases' lines meet at the origin.
+  const FeatureGraph g = three_creases(P(1.5, 0, 0));
+  const FeatureGraph r = place_junctions_at_corners(g, 2.5, 0.1);
+  CHECK(distance(r.position(0), P(0, 0, 0)) < 1e-5);
+  CHECK(r.edges() == g.edges());
+  CHECK(same_bits(std::vector<Vec3>(r.positions().begin() + 1, r.positions().end()),
+                  std::vector<Vec3>(g.positions().begin() + 1, g.positions().end())));
+}
+
+TEST_CASE("place junctions: lines that do not meet, or meet too far, leave the junction") {
+  SECTION("the z crease passes 0.5 beside the others' corner") {
+    const FeatureGraph g = three_creases(P(1.5, 0, 0), P(0.5, 0.5, 0));
+    CHECK(same_bits(place_junctions_at_corners(g, 2.5, 0.1).positions(), g.positions()));
+  }
+  SECTION("the corner is 3 away, the limit 2.5") {
+    const FeatureGraph g = three_creases(P(3, 0, 0));
+    CHECK(same_bits(place_junctions_at_corners(g, 2.5, 0.1).positions(), g.positions()));
+  }
+  SECTION("a shift of 0 moves nothing") {
+    const FeatureGraph g = three_creases(P(1.5, 0, 0));
+    CHECK(same_bits(place_junctions_at_corners(g, 0, 0.1).positions(), g.positions()));
+  }
+}
+
+TEST_CASE("place junctions: bent chains give no line; a T's stem fixes the point on its line") {
+  SECTION("three arcs: no chain is straight, the junction stays") {
+    std::vector<Vec3> positions(22);
+    positions[0] = P(0.2, 0.2, 0.2);
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < 7; ++i) {
+        const double a = 0.25 * (i + 1);  // along an arc of radius 4
+        Vec3 p(0, 0, 0);
+        p[c] = float(4 * std::sin(a));
+        p[(c + 1) % 3] = float(4 * (1 - std::cos(a)));
+        positions[1 + 7 * c + i] = p;
+      }
+    const FeatureGraph g = make_graph(
+        positions, concat(concat(path_range(0, 7), path({0, 8})),
+                          concat(path_range(8, 14), concat(path({0, 15}), path_range(15, 21)))));
+    CHECK(same_bits(place_junctions_at_corners(g, 2.5, 0.1).positions(), g.positions()));
+  }
+  SECTION("a stem along y meets the line along x at x = 1: the junction at 0 moves there") {
+    // Line -7..7 along x through the junction 0 = (0,0); the stem comes down x = 1.
+    std::vector<Vec3> positions(22);
+    positions[0] = P(0, 0);
+    put_line(positions, 1, 7, P(1, 0), P(1, 0));
+    put_line(positions, 8, 7, P(-1, 0), P(-1, 0));
+    put_line(positions, 15, 7, P(1, 1), P(0, 1));
+    const FeatureGraph g = make_graph(
+        positions, concat(concat(path({0, 1}), path_range(1, 7)),
+                          concat(concat(path({0, 8}), path_range(8, 14)),
+                                 concat(path({0, 15}), path_range(15, 21)))));
+    const FeatureGraph r = place_junctions_at_corners(g, 2.5, 0.1);
+    CHECK(distance(r.position(0), P(1, 0)) < 1e-5);
+  }
 }
 
 // ---------------------------------------------------------------------------------------

@@ -44,6 +44,13 @@ struct PolishParameters {
   /// corner a chain's last vertices can take the next crease's place, pointing along it).
   /// 0 = none.
   double doubled_tail_factor = 0.5;
+  /// Item 5b: a junction moves to the point where its chains' lines meet, if that is at
+  /// most this factor times the median edge away. 0 = never.
+  double junction_shift_factor = 2.5;
+  /// Item 5b: a chain's line is used only if its vertices lie within this factor times the
+  /// median edge of it, and the lines must pass the meeting point as close (straight
+  /// creases of clean samples; bent or noisy chains leave their junction where it is).
+  double junction_line_tolerance = 0.1;
   /// Item 6: a degree-2 vertex near a junction whose two edges meet at less than this angle
   /// (degrees) is a spike and goes.
   double max_spike_angle_degrees = 60.0;
@@ -103,6 +110,17 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, double max_angle_deg
 /// chain was attached short of the corner: its edge moves to that neighbour, and again from
 /// there while it gets shorter. Every move shortens an edge, so it ends.
 FeatureGraph slide_junctions_to_corners(FeatureGraph graph);
+
+/// Ours: places the junctions at the corners. Near a corner the junction of three
+/// creases' chains often sits a spacing or two along one of them, so the loop of the face
+/// that crease does not bound runs through it. For each junction (degree >= 3) a line is
+/// fitted to each chain's vertices 2 to 6 from it; chains not straight within
+/// `line_tolerance` are left out. When at least two lines remain, fix a point (at least
+/// as well as two lines 30 degrees apart) and all pass within `line_tolerance` of their
+/// least-squares meeting point, the junction moves there if that is at most `max_shift`
+/// away. Only positions change.
+FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
+                                        double line_tolerance);
 
 /// What step 7 reads besides the graph and its options: the cloud, step 1's results, G_all,
 /// the sample spacings (empty_space.h), and the options of the earlier steps it reuses.

@@ -7,6 +7,7 @@
 #include "featurelines/refine_vertices.h"
 
 #include "internal/geometry.h"
+#include "internal/local_pca.h"
 #include "internal/rings.h"
 
 #include <algorithm>
@@ -153,6 +154,70 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, double max_angle_deg
   return graph;
 }
 
+FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
+                                        double line_tolerance) {
+  if (!(max_shift > 0)) return graph;
+  // A chain's line is fitted to its vertices 2 to 6 from the junction: the first one is
+  // often bent towards where the junction was attached.
+  constexpr int kChainVertices = 6;
+  // The lines must fix a point at least as well as two lines 30 degrees apart do: the
+  // smallest eigenvalue of sum(I - d d^T) is then 1 - cos 30.
+  constexpr double kMinDetermination = 0.134;
+  const std::vector<Vec3>& positions = graph.positions();
+  const auto vec = [&](Index v) {
+    return Eigen::Vector3d(positions[v][0], positions[v][1], positions[v][2]);
+  };
+  // Decided on the positions as they are, then moved: the junctions' order does not matter.
+  std::vector<std::pair<Index, Vec3>> moves;
+  std::vector<Eigen::Vector3d> chain;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> lines;  // (centre, direction)
+  for (Index j : graph.vertices()) {
+    if (graph.degree(j) < 3) continue;
+    Eigen::Matrix3d normal_equations = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d right_side = Eigen::Vector3d::Zero();
+    lines.clear();
+    for (Index first : graph.neighbors(j)) {
+      chain.clear();
+      Index previous = j, current = first;
+      for (int step = 1; step <= kChainVertices; ++step) {
+        if (step >= 2) chain.push_back(vec(current));
+        if (graph.degree(current) != 2) break;
+        const auto& nb = graph.neighbors(current);
+        const Index next = nb[0] == previous ? nb[1] : nb[0];
+        previous = current;
+        current = next;
+      }
+      if (chain.size() < 2) continue;
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (const auto& x : chain) centre += x;
+      centre /= double(chain.size());
+      Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+      for (const auto& x : chain) spread += (x - centre) * (x - centre).transpose();
+      const Eigen::Vector3d d = detail::principal_axes(spread).axis[2].normalized();
+      const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - d * d.transpose();
+      double off = 0;
+      for (const auto& x : chain) off = std::max(off, (across * (x - centre)).norm());
+      if (off > line_tolerance) continue;  // a bent chain (a curve, or noise): no line
+      normal_equations += across;
+      right_side += across * centre;
+      lines.emplace_back(centre, d);
+    }
+    if (lines.size() < 2) continue;
+    if (!(detail::principal_axes(normal_equations).eigenvalue[0] >= kMinDetermination)) continue;
+    // The point nearest to the lines (least squares); they must meet there.
+    const Eigen::Vector3d x = normal_equations.ldlt().solve(right_side);
+    bool meet = true;
+    for (const auto& [centre, d] : lines) {
+      const Eigen::Vector3d r = x - centre;
+      meet = meet && (r - d * d.dot(r)).norm() <= line_tolerance;
+    }
+    const Vec3 corner = Vec3(float(x[0]), float(x[1]), float(x[2]));
+    if (meet && (corner - positions[j]).norm() <= max_shift) moves.emplace_back(j, corner);
+  }
+  for (const auto& [j, corner] : moves) graph.set_position(j, corner);
+  return graph;
+}
+
 FeatureGraph slide_junctions_to_corners(FeatureGraph graph) {
   // Only edges change below, never the positions.
   const std::vector<Vec3>& positions = graph.positions();
@@ -225,6 +290,15 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
   cut_long_edges(long_edges);
   graph = clean_up(std::move(graph), cleaning);
   graph = slide_junctions_to_corners(std::move(graph));
+  {
+    // Junctions onto the meeting point of their chains' lines; two that meet at one
+    // corner then coincide and merge.
+    const double edge = median_edge_length(graph);
+    const double tolerance = parameters.junction_line_tolerance * edge;
+    graph = place_junctions_at_corners(std::move(graph), parameters.junction_shift_factor * edge,
+                                       tolerance);
+    graph = merge_close_vertices(std::move(graph), tolerance);
+  }
   graph = remove_spikes_at_junctions(std::move(graph), parameters.max_spike_angle_degrees);
   graph = clean_up(std::move(graph), cleaning);
   if (parameters.max_edge_spacings > 0) {
