@@ -1,7 +1,8 @@
 // Step 7 (ours, not in the paper): the polishing of the paper's G_clean, one call (polish)
 // that composes its items in the order README's "Step 7" describes. Item 1 is
 // refine_vertices.h, item 4 close_gaps.h, the long-edge checks empty_space.h and the border
-// lines data_borders.h; the graph items 2, 3, 5 and 6 are declared here.
+// lines data_borders.h; the graph items 2, 3, 5 (with 5b, the junctions at the corners)
+// and 6 are declared here.
 #pragma once
 
 #include "featurelines/clean_up.h"

@@ -269,7 +269,8 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
   };
   // Move the vertices onto the crease, merge the parallel chains this makes coincide, break
   // the thin cycles they leave, close the remaining gaps by direction, clean up, join the
-  // chains at the corners where three creases meet, and clean up again.
+  // chains at the corners where three creases meet (and place their junctions there), and
+  // clean up again.
   RefinementParameters refinement;
   refinement.min_crease_angle_degrees = context.min_crease_angle_degrees;
   refinement.two_scale_crease_test = parameters.two_scale_crease_test;
