@@ -105,47 +105,70 @@ TEST_CASE("close gaps: an end whose ray hits the middle of a line joins it (T-ju
 }
 
 TEST_CASE("close gaps: a tail lying on another line is cut back and its line joins at the corner") {
-  // Line 0..10 turns at the corner 6 = origin: up the z axis from (0,0,-6), then along -y
-  // to (0,-4,0). Chain 11..16 comes along the x axis from (6,0,0) to (1,0,0), then its
-  // tail 17..19 = (0,0,-1.5), (0,0,-2.5), (0,0,-3.5) lies on the first line's edges: the
-  // end 19 points along that line, so no join takes it (as near a cube's corner, where a
+  // Line 0..16 turns at the corner 12 = origin: up the z axis from (0,0,-12), then along
+  // -y to (0,-4,0). Chain 17..22 comes along the x axis from (6,0,0) to (1,0,0), then its
+  // tail 23..25 = (0,0,-1.5), (0,0,-2.5), (0,0,-3.5) lies on the first line's edges: the
+  // end 25 points along that line, so no join takes it (as near a cube's corner, where a
   // chain's last vertices took the next crease).
-  std::vector<Vec3> positions(20);
-  put_line(positions, 0, 7, P(0, 0, -6), P(0, 0, 1));
-  put_line(positions, 7, 4, P(0, -1, 0), P(0, -1, 0));
-  put_line(positions, 11, 6, P(6, 0, 0), P(-1, 0, 0));
-  positions[17] = P(0, 0, -1.5);
-  positions[18] = P(0, 0, -2.5);
-  positions[19] = P(0, 0, -3.5);
-  const std::vector<Edge> line = path_range(0, 10), chain = path_range(11, 16);
-  const FeatureGraph g = make_graph(positions, concat(line, concat(chain, path({16, 17, 18, 19}))));
+  std::vector<Vec3> positions(26);
+  put_line(positions, 0, 13, P(0, 0, -12), P(0, 0, 1));
+  put_line(positions, 13, 4, P(0, -1, 0), P(0, -1, 0));
+  put_line(positions, 17, 6, P(6, 0, 0), P(-1, 0, 0));
+  positions[23] = P(0, 0, -1.5);
+  positions[24] = P(0, 0, -2.5);
+  positions[25] = P(0, 0, -3.5);
+  const std::vector<Edge> line = path_range(0, 16), chain = path_range(17, 22);
+  const FeatureGraph g = make_graph(positions, concat(line, concat(chain, path({22, 23, 24, 25}))));
   GapClosingParameters parameters;
   parameters.max_gap = 2.0;
-  SECTION("doubled_tail_radius 0.5: the tail goes, the chain's new end 16 joins the corner") {
+  SECTION("doubled_tail_radius 0.5: the tail goes, the chain's new end 22 joins the corner") {
     parameters.doubled_tail_radius = 0.5;
     const FeatureGraph r = close_gaps(g, parameters);
-    CHECK(r.edges() == sorted(concat(line, concat(chain, path({16, 6})))));
-    CHECK_FALSE(r.has_vertex(17));
-    CHECK_FALSE(r.has_vertex(18));
-    CHECK_FALSE(r.has_vertex(19));
-    CHECK(r.degree(6) == 3);
+    CHECK(r.edges() == sorted(concat(line, concat(chain, path({22, 12})))));
+    CHECK_FALSE(r.has_vertex(23));
+    CHECK_FALSE(r.has_vertex(24));
+    CHECK_FALSE(r.has_vertex(25));
+    CHECK(r.degree(12) == 3);
   }
   SECTION("doubled_tail_radius 0: the tail stays, the end open") {
     const FeatureGraph r = close_gaps(g, parameters);
     CHECK(r.edges() == g.edges());
-    CHECK(r.degree(19) == 1);
+    CHECK(r.degree(25) == 1);
   }
   SECTION("a tail off the other line by more than the radius stays") {
     parameters.doubled_tail_radius = 0.5;
     std::vector<Vec3> off = positions;
-    off[17] = P(0.8, 0, -1.5);
-    off[18] = P(0.8, 0, -2.5);
-    off[19] = P(0.8, 0, -3.5);
+    for (Index v : {23, 24, 25}) off[v][0] = 0.8f;
     const FeatureGraph r = close_gaps(make_graph(off, g.edges()), parameters);
-    CHECK(r.has_vertex(17));
-    CHECK(r.has_vertex(18));
-    CHECK(r.has_vertex(19));
+    CHECK(r.has_vertex(23));
+    CHECK(r.has_vertex(24));
+    CHECK(r.has_vertex(25));
   }
+  SECTION("near the other line's own end it is no tail: two ends side by side stay") {
+    // The first line now ends at the origin (no -y part): the tail lies beside its end.
+    parameters.doubled_tail_radius = 0.5;
+    const FeatureGraph h =
+        make_graph(positions, concat(path_range(0, 12), concat(chain, path({22, 23, 24, 25}))));
+    const FeatureGraph r = close_gaps(h, parameters);
+    CHECK(r.has_vertex(23));
+    CHECK(r.has_vertex(24));
+    CHECK(r.has_vertex(25));
+  }
+}
+
+TEST_CASE("close gaps: an end crossing another line is no tail") {
+  // Chain 11..14 comes down x = 0 and ends at 14 = (0, 0.3), within 0.5 of the line 0..10
+  // along the x axis but square to it: it is joined (T-junction), not cut.
+  std::vector<Vec3> positions(15);
+  put_line(positions, 0, 11, P(-5, 0), P(1, 0));
+  put_line(positions, 11, 4, P(0, 3.3), P(0, -1));
+  const FeatureGraph g = make_graph(positions, concat(path_range(0, 10), path_range(11, 14)));
+  GapClosingParameters parameters;
+  parameters.max_gap = 2.0;
+  parameters.doubled_tail_radius = 0.5;
+  const FeatureGraph r = close_gaps(g, parameters);
+  CHECK(r.has_vertex(14));
+  CHECK(r.edges() == sorted(concat(g.edges(), path({5, 14}))));
 }
 
 TEST_CASE("close gaps: two chains side by side pointing away from each other stay apart") {

@@ -250,20 +250,30 @@ TEST_CASE("place junctions: lines that do not meet, or meet too far, leave the j
 }
 
 TEST_CASE("place junctions: bent chains give no line; a T's stem fixes the point on its line") {
-  SECTION("three arcs: no chain is straight, the junction stays") {
-    std::vector<Vec3> positions(22);
-    positions[0] = P(0.2, 0.2, 0.2);
-    for (int c = 0; c < 3; ++c)
-      for (int i = 0; i < 7; ++i) {
-        const double a = 0.25 * (i + 1);  // along an arc of radius 4
-        Vec3 p(0, 0, 0);
-        p[c] = float(4 * std::sin(a));
-        p[(c + 1) % 3] = float(4 * (1 - std::cos(a)));
-        positions[1 + 7 * c + i] = p;
-      }
+  SECTION("a bent chain gives no line: the two straight ones place the junction") {
+    // The z chain bends away along an arc; its chord line misses the corner by far more
+    // than the tolerance, so were it used the lines would not meet and nothing would move.
+    FeatureGraph g = three_creases(P(1.5, 0, 0));
+    for (int i = 0; i < 7; ++i) {
+      const double a = 0.25 * (i + 1);  // along an arc of radius 4 from the origin
+      g.set_position(Index(15 + i), P(4 * (1 - std::cos(a)), 0, 4 * std::sin(a)) + P(0, 0.3, 0));
+    }
+    const FeatureGraph r = place_junctions_at_corners(g, 2.5, 0.1);
+    CHECK(distance(r.position(0), P(0, 0, 0)) < 1e-5);
+  }
+  SECTION("a spur of two vertices past the first gives no line") {
+    // A line along x through the junction 0 = origin, and a spur 11-12-13: its two points
+    // past the first would make a line meeting the x axis at (-1.94, 0), within reach. The
+    // x axis alone fixes no point along it: the junction stays.
+    std::vector<Vec3> positions(14);
+    put_line(positions, 1, 5, P(1, 0), P(1, 0));
+    put_line(positions, 6, 5, P(-1, 0), P(-1, 0));
+    positions[11] = P(0, 1);
+    positions[12] = P(0.5, 1.9);
+    positions[13] = P(1.4, 2.6);
     const FeatureGraph g = make_graph(
-        positions, concat(concat(path_range(0, 7), path({0, 8})),
-                          concat(path_range(8, 14), concat(path({0, 15}), path_range(15, 21)))));
+        positions, concat(concat(path({0, 1}), path_range(1, 5)),
+                          concat(concat(path({0, 6}), path_range(6, 10)), path({0, 11, 12, 13}))));
     CHECK(same_bits(place_junctions_at_corners(g, 2.5, 0.1).positions(), g.positions()));
   }
   SECTION("a stem along y meets the line along x at x = 1: the junction at 0 moves there") {

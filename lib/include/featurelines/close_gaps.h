@@ -26,8 +26,9 @@ struct GapClosingParameters {
   double max_angle_degrees = 40.0;
   /// Number of edges back from an end over which its direction is measured.
   int direction_edges = 3;
-  /// The vertices at a line's end within this distance of another line's edge are cut
-  /// back before the joins (absolute length; 0 = none).
+  /// Between the joins of end pairs and the joins of ends to other lines, the vertices at
+  /// a line's end (at most direction_edges + 1) that lie within this distance of another
+  /// line's edge, running along it, are cut back (absolute length; 0 = none).
   double doubled_tail_radius = 0.0;
 };
 

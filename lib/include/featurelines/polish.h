@@ -46,7 +46,8 @@ struct PolishParameters {
   /// 0 = none.
   double doubled_tail_factor = 0.5;
   /// Item 5b: a junction moves to the point where its chains' lines meet, if that is at
-  /// most this factor times the median edge away. 0 = never.
+  /// most this factor times the median edge away; when one moved, vertices then closer
+  /// than junction_line_tolerance median edges merge. 0 = never (and no merge).
   double junction_shift_factor = 2.5;
   /// Item 5b: a chain's line is used only if its vertices lie within this factor times the
   /// median edge of it, and the lines must pass the meeting point as close (straight
@@ -115,13 +116,14 @@ FeatureGraph slide_junctions_to_corners(FeatureGraph graph);
 /// Ours: places the junctions at the corners. Near a corner the junction of three
 /// creases' chains often sits a spacing or two along one of them, so the loop of the face
 /// that crease does not bound runs through it. For each junction (degree >= 3) a line is
-/// fitted to each chain's vertices 2 to 6 from it; chains not straight within
-/// `line_tolerance` are left out. When at least two lines remain, fix a point (at least
+/// fitted to each chain's vertices 2 to 6 from it (at least three of them; a chain back
+/// to the junction itself stops there); chains not straight within `line_tolerance`, or
+/// shorter than it, are left out. When at least two lines remain, fix a point (at least
 /// as well as two lines 30 degrees apart) and all pass within `line_tolerance` of their
 /// least-squares meeting point, the junction moves there if that is at most `max_shift`
-/// away. Only positions change.
+/// away. Only positions change; `moved`, if given, receives the number of junctions moved.
 FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
-                                        double line_tolerance);
+                                        double line_tolerance, std::size_t* moved = nullptr);
 
 /// What step 7 reads besides the graph and its options: the cloud, step 1's results, G_all,
 /// the sample spacings (empty_space.h), and the options of the earlier steps it reuses.

@@ -75,18 +75,39 @@ double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
   return (x - (a + ab * float(t))).norm();
 }
 
-// Between the phases: the vertices at a line's end that lie on another line (within `radius` of one
-// of its edges) are cut back to where the line leaves it. Such a tail is the crease of
-// the other line, taken by this one's last vertices near a corner; it points along the
-// other line, so no join by direction would take it, and the end it leaves behind, where
-// this line's own crease stops, is the one to join.
-std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int exclusion_hops) {
+// Between the phases: the vertices at a line's end that lie along another line (within
+// `radius` of one of its edges, running within 45 degrees of it) are cut back to where the
+// line leaves it. Such a tail is the crease of the other line, taken by this one's last
+// vertices near a corner; it points along the other line, so no join by direction would
+// take it, and the end it leaves, where this line's own crease stops, is the one to join.
+// The other line's edges near an end of its own (within the tail length) do not count:
+// two ends side by side are for the joins by direction. A run longer than the tail length
+// is a doubled line and stays; a short line lying wholly along another is cut from both
+// its ends, so it goes.
+std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int max_tail,
+                              int exclusion_hops) {
   if (!(radius > 0)) return 0;
   const std::vector<Vec3>& positions = graph.positions();
   std::vector<Index> ends;
   for (Index v : graph.vertices())
     if (graph.degree(v) == 1) ends.push_back(v);
   if (ends.empty()) return 0;
+  // Within max_tail edges of an end (breadth first from all ends at once).
+  std::vector<char> near_end(graph.slot_count(), 0);
+  {
+    std::vector<Index> ring = ends, next_ring;
+    for (Index p : ends) near_end[p] = 1;
+    for (int hop = 1; hop <= max_tail && !ring.empty(); ++hop) {
+      next_ring.clear();
+      for (Index v : ring)
+        for (Index w : graph.neighbors(v))
+          if (!near_end[w]) {
+            near_end[w] = 1;
+            next_ring.push_back(w);
+          }
+      ring.swap(next_ring);
+    }
+  }
   // The edges sorted by their smaller x; a vertex's candidates start within the longest
   // edge's reach of it.
   struct SortedEdge {
@@ -96,6 +117,7 @@ std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int exclusion_
   std::vector<SortedEdge> edges;
   float longest = 0;
   for (const Edge& e : graph.edges()) {
+    if (near_end[e.first] || near_end[e.second]) continue;
     const Vec3 &a = positions[e.first], &b = positions[e.second];
     edges.push_back({std::min(a[0], b[0]), std::max(a[0], b[0]), e.first, e.second});
     longest = std::max(longest, edges.back().max_x - edges.back().min_x);
@@ -103,45 +125,53 @@ std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int exclusion_
   std::sort(edges.begin(), edges.end(), [](const SortedEdge& u, const SortedEdge& v) {
     return std::tie(u.min_x, u.a, u.b) < std::tie(v.min_x, v.a, v.b);
   });
+  const double min_cos = std::cos(detail::radians(45.0));
   std::vector<Index> mark(graph.slot_count(), kNone), frontier;
-  const auto on_other_line = [&](Index v, Index stamp) {
+  // Whether v, whose own line runs on along `along`, lies along a line other than p's.
+  const auto along_other_line = [&](Index v, const Vec3& along, Index p) {
     const Vec3& x = positions[v];
     auto it = std::lower_bound(edges.begin(), edges.end(), double(x[0]) - radius - longest,
                                [](const SortedEdge& e, double value) { return e.min_x < value; });
     for (; it != edges.end() && it->min_x <= x[0] + radius; ++it) {
       if (it->max_x < x[0] - radius) continue;
-      if (mark[it->a] == stamp || mark[it->b] == stamp) continue;  // its own line
+      if (mark[it->a] == p || mark[it->b] == p) continue;  // p's own line
+      const Vec3 edge = positions[it->b] - positions[it->a];
+      const double lengths = double(edge.norm()) * double(along.norm());
+      if (!(lengths > 0) || std::abs(double(edge | along)) < min_cos * lengths) continue;
       if (distance_to_segment(x, positions[it->a], positions[it->b]) <= radius) return true;
     }
     return false;
   };
   // Decided on the graph as it is, then cut: the result does not depend on the ends' order.
-  std::vector<Index> cut;
+  std::vector<Index> cut, tail;
   for (Index p : ends) {
     mark_near(graph, p, exclusion_hops, mark, p, frontier);
-    // At most max_tail vertices (well inside the marked part of its own line); a longer
-    // run along another line is a doubled line, not a tail, and is left to the merging.
-    const int max_tail = exclusion_hops / 2;
     Index previous = kNone, current = p;
-    std::vector<Index> tail;
-    while (on_other_line(current, p)) {
-      tail.push_back(current);
+    tail.clear();
+    for (;;) {
       Index next = kNone;
       for (Index w : graph.neighbors(current))
         if (w != previous) next = w;
-      if (next == kNone || graph.degree(next) != 2) break;
-      previous = current;
-      current = next;
+      if (next == kNone || !along_other_line(current, positions[next] - positions[current], p))
+        break;
+      tail.push_back(current);
+      if (graph.degree(next) != 2) break;  // a junction, or the line's other end
       if (int(tail.size()) == max_tail) {
-        if (on_other_line(current, p)) tail.clear();
+        if (along_other_line(next, positions[next] - positions[current], p)) tail.clear();
         break;
       }
+      previous = current;
+      current = next;
     }
     cut.insert(cut.end(), tail.begin(), tail.end());
   }
+  std::size_t removed = 0;
   for (Index v : cut)
-    if (graph.has_vertex(v)) graph.remove_vertex(v);
-  return cut.size();
+    if (graph.has_vertex(v)) {
+      graph.remove_vertex(v);
+      ++removed;
+    }
+  return removed;
 }
 
 }  // namespace
@@ -221,7 +251,10 @@ FeatureGraph close_gaps(FeatureGraph graph, const GapClosingParameters& paramete
   // The tails that lie on another line, often one that phase 1 has just joined; the ends
   // they leave join in phase 2. Phase 2 takes the ends and their directions on the graph
   // as phase 1 and the cut left it.
-  cut_doubled_tails(graph, parameters.doubled_tail_radius, exclusion_hops);
+  // At most direction_edges + 1 vertices: well inside the part of its own line that
+  // exclusion_hops marks.
+  cut_doubled_tails(graph, parameters.doubled_tail_radius, parameters.direction_edges + 1,
+                    exclusion_hops);
   {
     ends.clear();
     for (Index v : graph.vertices())

@@ -155,7 +155,8 @@ FeatureGraph remove_spikes_at_junctions(FeatureGraph graph, double max_angle_deg
 }
 
 FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
-                                        double line_tolerance) {
+                                        double line_tolerance, std::size_t* moved) {
+  if (moved) *moved = 0;
   if (!(max_shift > 0)) return graph;
   // A chain's line is fitted to its vertices 2 to 6 from the junction: the first one is
   // often bent towards where the junction was attached.
@@ -179,7 +180,7 @@ FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
     for (Index first : graph.neighbors(j)) {
       chain.clear();
       Index previous = j, current = first;
-      for (int step = 1; step <= kChainVertices; ++step) {
+      for (int step = 1; step <= kChainVertices && current != j; ++step) {
         if (step >= 2) chain.push_back(vec(current));
         if (graph.degree(current) != 2) break;
         const auto& nb = graph.neighbors(current);
@@ -187,13 +188,16 @@ FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
         previous = current;
         current = next;
       }
-      if (chain.size() < 2) continue;
+      if (chain.size() < 3) continue;  // two points are always "straight"
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
       for (const auto& x : chain) centre += x;
       centre /= double(chain.size());
       Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
       for (const auto& x : chain) spread += (x - centre) * (x - centre).transpose();
-      const Eigen::Vector3d d = detail::principal_axes(spread).axis[2].normalized();
+      const detail::PrincipalAxes axes = detail::principal_axes(spread);
+      // A chain of (nearly) coincident vertices has no direction.
+      if (!(axes.eigenvalue[2] > double(chain.size()) * line_tolerance * line_tolerance)) continue;
+      const Eigen::Vector3d d = axes.axis[2].normalized();
       const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - d * d.transpose();
       double off = 0;
       for (const auto& x : chain) off = std::max(off, (across * (x - centre)).norm());
@@ -215,6 +219,7 @@ FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
     if (meet && (corner - positions[j]).norm() <= max_shift) moves.emplace_back(j, corner);
   }
   for (const auto& [j, corner] : moves) graph.set_position(j, corner);
+  if (moved) *moved = moves.size();
   return graph;
 }
 
@@ -296,9 +301,10 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
     // corner then coincide and merge.
     const double edge = median_edge_length(graph);
     const double tolerance = parameters.junction_line_tolerance * edge;
+    std::size_t moved = 0;
     graph = place_junctions_at_corners(std::move(graph), parameters.junction_shift_factor * edge,
-                                       tolerance);
-    graph = merge_close_vertices(std::move(graph), tolerance);
+                                       tolerance, &moved);
+    if (moved > 0) graph = merge_close_vertices(std::move(graph), tolerance);
   }
   graph = remove_spikes_at_junctions(std::move(graph), parameters.max_spike_angle_degrees);
   graph = clean_up(std::move(graph), cleaning);
