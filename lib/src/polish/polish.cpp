@@ -295,6 +295,10 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
   graph = close_gaps(std::move(graph), closing);
   cut_long_edges(long_edges);
   graph = clean_up(std::move(graph), cleaning);
+  // The spikes go before the slide too: a chain that reaches the corner over another
+  // crease would otherwise slide along that crease, away from the corner (cube, 20k
+  // points: 30 -> 31 of 32 samplings with six faces bounded; bench/README).
+  graph = remove_spikes_at_junctions(std::move(graph), parameters.max_spike_angle_degrees);
   graph = slide_junctions_to_corners(std::move(graph));
   {
     // Junctions onto the meeting point of their chains' lines; two that meet at one
