@@ -92,8 +92,8 @@ const char* kUsage = R"(usage: featurelines_quality [options]
   --size N            points per sampled cloud (default 20000)
   --no-extra-sizes    skip fandisk at 5k and 100k points
   --peers vcm,pca     peers to run: vcm, pca, both (default) or none
-  --out DIR           write DIR/quality.md, quality.csv, quality_grid.csv
-                      (without it, the summary is printed only)
+  --out DIR           write DIR/quality.md, quality.csv and, with a peer,
+                      quality_grid.csv (without it, the summary is printed only)
   --lines-dir DIR     write our lines of every cloud to DIR/CASE_POINTS_NOISE.obj (to
                       compare runs byte for byte, e.g. --threads 1 against --threads 2)
                       and the cloud beside them as CASE_POINTS_NOISE.xyz
@@ -1214,12 +1214,15 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(o.out);
       write("quality.md", md.str());
       write("quality.csv", csv.str());
-      write("quality_grid.csv", grid_csv.str());
+      // Without a peer the grid would be its header alone: the one of an earlier run stays
+      // (the peers do not depend on our code).
+      if (o.vcm || o.pca) write("quality_grid.csv", grid_csv.str());
     } catch (const std::exception& e) {
       std::cerr << "featurelines_quality: " << e.what() << "\n";
       return 1;
     }
-    std::cerr << "wrote " << o.out << "/quality.md, quality.csv, quality_grid.csv\n";
+    std::cerr << "wrote " << o.out << "/quality.md, quality.csv"
+              << (o.vcm || o.pca ? ", quality_grid.csv" : "") << "\n";
   }
   return 0;
 }

@@ -146,7 +146,6 @@ struct FirstOrderSegmentation {
   /// (neighbors_across_scan_lines; adapt_to_scan_lines).
   std::size_t across_scan_line_count = 0;
   Segmentation segmentation;
-
 };
 
 /// Runs step 1 whole.

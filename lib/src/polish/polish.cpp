@@ -290,8 +290,9 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
   graph = merge_close_vertices(std::move(graph), merge_radius);
   graph = break_short_cycles(std::move(graph), parameters.max_short_cycle_edges);
   GapClosingParameters closing;
-  closing.max_gap = parameters.gap_closing_factor * median_edge_length(graph);
-  closing.doubled_tail_radius = parameters.doubled_tail_factor * median_edge_length(graph);
+  const double closing_edge = median_edge_length(graph);
+  closing.max_gap = parameters.gap_closing_factor * closing_edge;
+  closing.doubled_tail_radius = parameters.doubled_tail_factor * closing_edge;
   graph = close_gaps(std::move(graph), closing);
   cut_long_edges(long_edges);
   graph = clean_up(std::move(graph), cleaning);
