@@ -6,6 +6,7 @@
 #include "featurelines/pipeline.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include <fstream>
 #include <set>
@@ -67,6 +68,18 @@ TEST_CASE("parameter table: the defaults are valid and each setter changes its o
     }
     CHECK_NOTHROW(validate(p));
   }
+}
+
+TEST_CASE("parameter table: the library-only step 7 factors are range-checked too") {
+  Parameters p;
+  p.polish.end_join_factor = -1;
+  CHECK_THROWS_WITH(validate(p), "parameter polish.end_join_factor must be in [0, 1000]");
+  p.polish.end_join_factor = std::nan("");
+  CHECK_THROWS_WITH(validate(p), "parameter polish.end_join_factor must be in [0, 1000]");
+  p.polish.end_join_factor = 0;  // off
+  CHECK_NOTHROW(validate(p));
+  p.polish.junction_shift_factor = 1e9;
+  CHECK_THROWS_WITH(validate(p), "parameter polish.junction_shift_factor must be in [0, 1000]");
 }
 
 TEST_CASE("parameter table: values are parsed as 64-bit integers, numbers, booleans and names") {

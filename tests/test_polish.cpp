@@ -293,6 +293,89 @@ TEST_CASE("place junctions: bent chains give no line; a T's stem fixes the point
 }
 
 // ---------------------------------------------------------------------------------------
+// join_ends_to_nearby_vertices
+
+namespace {
+
+// A line along x through (-5,0) .. (5,0) (vertices 0-10, 5 at the origin) and a stem along
+// y from (0,4) down to (0, stem_end_y) (vertices 11-14, 14 the end).
+FeatureGraph line_and_stem(double stem_end_y) {
+  std::vector<Vec3> positions(15);
+  put_line(positions, 0, 11, P(-5, 0), P(1, 0));
+  put_line(positions, 11, 3, P(0, 4), P(0, -1));
+  positions[14] = P(0, stem_end_y);
+  return make_graph(positions, concat(path_range(0, 10), path_range(11, 14)));
+}
+
+std::size_t end_count(const FeatureGraph& g) {
+  std::size_t ends = 0;
+  for (Index v : g.vertices()) ends += g.degree(v) == 1 ? 1 : 0;
+  return ends;
+}
+
+}  // namespace
+
+TEST_CASE("join ends: a stem stopping short of a line joins it, nothing moves") {
+  const FeatureGraph g = line_and_stem(0.8);
+  std::size_t joined = 0;
+  const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12, &joined);
+  CHECK(joined == 1);
+  CHECK_FALSE(r.has_vertex(14));
+  CHECK(r.has_edge(13, 5));  // the stem's last vertex (0,2) runs on into the line at (0,0)
+  CHECK(r.degree(5) == 3);
+  CHECK(end_count(r) == 3);  // the line's two ends and the stem's top
+  CHECK(same_bits(r.positions(), g.positions()));
+}
+
+TEST_CASE("join ends: a stem that overshot the line is trimmed back to it") {
+  const FeatureGraph g = line_and_stem(-0.4);
+  const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12);
+  CHECK_FALSE(r.has_vertex(14));
+  CHECK(r.has_edge(13, 5));
+}
+
+TEST_CASE("join ends: two ends of a broken line become one line") {
+  std::vector<Vec3> positions(10);
+  put_line(positions, 0, 5, P(0, 0), P(1, 0));
+  put_line(positions, 5, 5, P(4.8, 0.1), P(1, 0));  // 0.81 from end 4
+  const FeatureGraph g = make_graph(positions, concat(path_range(0, 4), path_range(5, 9)));
+  const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12);
+  // End 4 (index order first) goes; 3 joins end 5, which is no end any more.
+  CHECK_FALSE(r.has_vertex(4));
+  CHECK(r.has_edge(3, 5));
+  CHECK(end_count(r) == 2);
+  std::size_t components = 0;
+  connected_components(r, &components);
+  CHECK(components == 1);
+}
+
+TEST_CASE("join ends: an end far from other lines, or near its own line only, stays") {
+  SECTION("the stem stops 1.5 short, the radius is 1") {
+    const FeatureGraph g = line_and_stem(1.5);
+    const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12);
+    CHECK(r.edges() == g.edges());
+  }
+  SECTION("radius 0 joins nothing") {
+    const FeatureGraph g = line_and_stem(0.8);
+    CHECK(join_ends_to_nearby_vertices(g, 0.0, 12).edges() == g.edges());
+  }
+  SECTION("a hook whose end comes back beside its own line: a loop of 7 edges") {
+    // 0 (0,0) .. 4 (4,0), up to 5 (4,1), back 6 (3,1.6), 7 (2,1.6), 8 (1,1): end 8 is 1.0
+    // from 1, seven edges away along its line (end 0 is 1.41 from 8, beyond the radius).
+    std::vector<Vec3> positions = {P(0, 0), P(1, 0), P(2, 0), P(3, 0),   P(4, 0),
+                                   P(4, 1), P(3, 1.6), P(2, 1.6), P(1, 1)};
+    const FeatureGraph g = make_graph(positions, path_range(0, 8));
+    // Closing it would make a cycle of 7 edges, within the short cycles' length.
+    CHECK(join_ends_to_nearby_vertices(g, 1.2, 12).edges() == g.edges());
+    // With fewer hops excluded it closes: end 8 goes and 7 joins 1.
+    const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.2, 4);
+    CHECK_FALSE(r.has_vertex(8));
+    CHECK(r.has_edge(1, 7));
+    CHECK(r.has_vertex(0));
+  }
+}
+
+// ---------------------------------------------------------------------------------------
 // polish: the items composed
 
 TEST_CASE("polish: a chain along a crease stays one line on the crease") {

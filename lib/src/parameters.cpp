@@ -414,6 +414,8 @@ void validate(const Parameters& parameters) {
     throw InvalidInput("parameter polish.junction_shift_factor must be in [0, 1000]");
   if (!(p.junction_line_tolerance >= 0 && p.junction_line_tolerance <= 1000))
     throw InvalidInput("parameter polish.junction_line_tolerance must be in [0, 1000]");
+  if (!(p.end_join_factor >= 0 && p.end_join_factor <= 1000))
+    throw InvalidInput("parameter polish.end_join_factor must be in [0, 1000]");
   if (p.max_short_cycle_edges < 0 || p.max_short_cycle_edges > 1000)
     throw InvalidInput("parameter polish.max_short_cycle_edges must be in [0, 1000]");
   if (!(p.max_spike_angle_degrees >= 0 && p.max_spike_angle_degrees <= 180))

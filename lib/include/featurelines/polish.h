@@ -1,8 +1,8 @@
 // Step 7 (ours, not in the paper): the polishing of the paper's G_clean, one call (polish)
 // that composes its items in the order README's "Step 7" describes. Item 1 is
 // refine_vertices.h, item 4 close_gaps.h, the long-edge checks empty_space.h and the border
-// lines data_borders.h; the graph items 2, 3, 5 (with 5b, the junctions at the corners)
-// and 6 are declared here.
+// lines data_borders.h; the graph items 2, 3, 5 (with 5b, the junctions at the corners),
+// 6 and 8 (the ends joined after the last split) are declared here.
 #pragma once
 
 #include "featurelines/clean_up.h"
@@ -53,6 +53,10 @@ struct PolishParameters {
   /// median edge of it, and the lines must pass the meeting point as close (straight
   /// creases of clean samples; bent or noisy chains leave their junction where it is).
   double junction_line_tolerance = 0.1;
+  /// Item 8, after the last split of long edges: an end within this factor times the
+  /// median edge of another line's vertex (more than max_short_cycle_edges edges away along
+  /// its own line) is joined to it (join_ends_to_nearby_vertices). 0 = never.
+  double end_join_factor = 1.5;
   /// Item 6: a degree-2 vertex near a junction whose two edges meet at less than this angle
   /// (degrees) is a spike and goes.
   double max_spike_angle_degrees = 60.0;
@@ -125,6 +129,15 @@ FeatureGraph slide_junctions_to_corners(FeatureGraph graph);
 FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
                                         double line_tolerance, std::size_t* moved = nullptr);
 
+/// Ours: joins the line ends left open to the vertex beside them. An end (degree 1) with
+/// a vertex within `radius` that is more than `min_hops` edges away along its own line is
+/// removed, and its neighbour joined to the nearest such vertex: the line runs on into the
+/// other line (or the other end) without any vertex moving, and an end that overshot a
+/// line is trimmed back to it. Ends in index order; `joined`, if given, receives how many
+/// were joined.
+FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int min_hops,
+                                          std::size_t* joined = nullptr);
+
 /// What step 7 reads besides the graph and its options: the cloud, step 1's results, G_all,
 /// the sample spacings (empty_space.h), and the options of the earlier steps it reuses.
 struct PolishContext {
@@ -156,9 +169,9 @@ struct PolishReport {
 };
 
 /// Step 7 on G_clean (its positions the representative points of the segments on input;
-/// the items move them and add vertices at positions of their own): items 1 to 6, the long-edge
-/// check at the end and, when asked, the removal of the border vertices, each followed by
-/// step 6 where it can leave short branches. Requires `parameters.enabled`.
+/// the items move them and add vertices at positions of their own): items 1 to 7, the
+/// long-edge check at the end, item 8 and, when asked, the removal of the border vertices,
+/// each followed by step 6 where it can leave short branches. Requires `parameters.enabled`.
 FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
                     const PolishParameters& parameters, PolishReport& report);
 

@@ -223,6 +223,60 @@ FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
   return graph;
 }
 
+FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int min_hops,
+                                          std::size_t* joined) {
+  if (joined) *joined = 0;
+  if (!(radius > 0)) return graph;
+  // Vertices and edges change below, never the positions.
+  const std::vector<Vec3>& positions = graph.positions();
+  // Vertices sorted by x: an end's candidates are in the slab |x - x_end| <= radius.
+  std::vector<Index> by_x = graph.vertices();
+  std::sort(by_x.begin(), by_x.end(), [&](Index a, Index b) {
+    return std::make_pair(positions[a][0], a) < std::make_pair(positions[b][0], b);
+  });
+  constexpr Index kNone = ~Index(0);
+  std::vector<Index> own_line(graph.slot_count(), kNone), frontier, next;
+  const double r2 = radius * radius;
+  for (Index e : graph.vertices()) {
+    // An end joined earlier is gone; one joined to has degree 2 now.
+    if (!graph.has_vertex(e) || graph.degree(e) != 1) continue;
+    // The end's own line within min_hops edges: a join there would close a small loop.
+    frontier.assign(1, e);
+    own_line[e] = e;
+    detail::walk_rings(
+        frontier, next, min_hops,
+        [&](Index v) -> const std::vector<Index>& { return graph.neighbors(v); },
+        [&](Index u) {
+          if (own_line[u] == e) return false;
+          own_line[u] = e;
+          return true;
+        },
+        [](Index) {});
+    const Vec3& x = positions[e];
+    Index target = kNone;
+    double nearest = r2;
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), x[0] - radius,
+                               [&](Index u, double value) { return positions[u][0] < value; });
+    for (; it != by_x.end() && positions[*it][0] <= x[0] + radius; ++it) {
+      const Index t = *it;
+      if (own_line[t] == e || !graph.has_vertex(t)) continue;
+      const double d2 = (positions[t] - x).sqrnorm();
+      if (d2 <= nearest) {  // ties: the later in x order (the sort is total)
+        nearest = d2;
+        target = t;
+      }
+    }
+    if (target == kNone) continue;
+    // The end goes and its line runs on into the target: nothing moves, and an end that
+    // overshot the other line is trimmed back to it.
+    const Index n = graph.neighbors(e)[0];
+    graph.remove_vertex(e);
+    if (!graph.has_edge(n, target)) graph.add_edge(n, target);
+    if (joined) ++*joined;
+  }
+  return graph;
+}
+
 FeatureGraph slide_junctions_to_corners(FeatureGraph graph) {
   // Only edges change below, never the positions.
   const std::vector<Vec3>& positions = graph.positions();
@@ -323,6 +377,11 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
     last.remove_beyond = 2 * parameters.max_edge_spacings;
     if (cut_long_edges(last) > 0) graph = clean_up(std::move(graph), cleaning);
   }
+  // The ends left beside another line (or end) after the splits join it. Only cycles
+  // longer than the short ones break_short_cycles breaks are closed this way.
+  graph = join_ends_to_nearby_vertices(std::move(graph),
+                                       parameters.end_join_factor * median_edge_length(graph),
+                                       parameters.max_short_cycle_edges);
   // Ours (issue 12): the border of the scanned region is no crease.
   if (parameters.drop_border_lines) {
     if (context.border == nullptr)
