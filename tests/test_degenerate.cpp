@@ -316,3 +316,32 @@ TEST_CASE("degenerate: branch depths with an extreme LONG_BRANCH") {
       REQUIRE(one.lines.point(v) == two.lines.point(two.lines.vertex_handle(v.idx())));
   }
 }
+
+TEST_CASE("degenerate: step 7's library-only settings at the ends of their ranges finish cleanly") {
+  // Each setting at the two ends validate() accepts, on a clean and a noisy part: no
+  // program error (a loop edge, an absent vertex) from any combination of the steps left.
+  // The phone's lines have ends near other lines, which the joins and cuts work on.
+  const std::vector<Vec3> clean = tools::sample_surface(tools::make_phone().mesh, 4000, 7);
+  const std::vector<Vec3> noisy = tools::sample_surface(tools::make_phone().mesh, 4000, 7, 0.003);
+  using Setter = void (*)(PolishParameters&, bool);
+  const std::vector<std::pair<const char*, Setter>> settings = {
+      {"short_ending_long_branch", [](PolishParameters& p, bool high) { p.short_ending_long_branch = high ? 1000 : 1; }},
+      {"merge_radius_factor", [](PolishParameters& p, bool high) { p.merge_radius_factor = high ? 1000 : 0; }},
+      {"max_short_cycle_edges", [](PolishParameters& p, bool high) { p.max_short_cycle_edges = high ? 1000 : 0; }},
+      {"doubled_tail_factor", [](PolishParameters& p, bool high) { p.doubled_tail_factor = high ? 1000 : 0; }},
+      {"junction_shift_factor", [](PolishParameters& p, bool high) { p.junction_shift_factor = high ? 1000 : 0; }},
+      {"junction_line_tolerance", [](PolishParameters& p, bool high) { p.junction_line_tolerance = high ? 1000 : 0; }},
+      {"end_join_factor", [](PolishParameters& p, bool high) { p.end_join_factor = high ? 1000 : 0; }},
+      {"max_spike_angle_degrees", [](PolishParameters& p, bool high) { p.max_spike_angle_degrees = high ? 180 : 0; }},
+  };
+  for (const auto& [name, set] : settings)
+    for (bool high : {false, true})
+      for (const auto* cloud : {&clean, &noisy}) {
+        INFO(name << (high ? " at its maximum" : " at its minimum")
+                  << (cloud == &noisy ? ", noisy phone" : ", clean phone"));
+        Parameters p;
+        set(p.polish, high);
+        REQUIRE_NOTHROW(validate(p));
+        CHECK_NOTHROW(extract_feature_lines(*cloud, p));
+      }
+}

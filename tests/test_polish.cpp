@@ -355,6 +355,11 @@ TEST_CASE("join ends: an end far from other lines, or near its own line only, st
     const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12);
     CHECK(r.edges() == g.edges());
   }
+  SECTION("min_hops 0 still never joins an end to its own neighbour") {
+    // A lone two-vertex line: the only vertex in reach is the end's neighbour.
+    const FeatureGraph g = make_graph({P(0, 0), P(0.5, 0)}, path({0, 1}));
+    CHECK(join_ends_to_nearby_vertices(g, 1.0, 0).edges() == g.edges());
+  }
   SECTION("radius 0 joins nothing") {
     const FeatureGraph g = line_and_stem(0.8);
     CHECK(join_ends_to_nearby_vertices(g, 0.0, 12).edges() == g.edges());

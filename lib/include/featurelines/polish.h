@@ -130,11 +130,11 @@ FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
                                         double line_tolerance, std::size_t* moved = nullptr);
 
 /// Ours: joins the line ends left open to the vertex beside them. An end (degree 1) with
-/// a vertex within `radius` that is more than `min_hops` edges away along its own line is
-/// removed, and its neighbour joined to the nearest such vertex: the line runs on into the
-/// other line (or the other end) without any vertex moving, and an end that overshot a
-/// line is trimmed back to it. Ends in index order; `joined`, if given, receives how many
-/// were joined.
+/// a vertex within `radius` that is more than `min_hops` edges (at least 1) away along its
+/// own line is removed, and its neighbour joined to the nearest such vertex: the line runs
+/// on into the other line (or the other end) without any vertex moving, and an end that
+/// overshot a line is trimmed back to it. Ends in index order; `joined`, if given,
+/// receives how many were joined.
 FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int min_hops,
                                           std::size_t* joined = nullptr);
 

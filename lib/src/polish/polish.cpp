@@ -240,11 +240,12 @@ FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int
   for (Index e : graph.vertices()) {
     // An end joined earlier is gone; one joined to has degree 2 now.
     if (!graph.has_vertex(e) || graph.degree(e) != 1) continue;
-    // The end's own line within min_hops edges: a join there would close a small loop.
+    // The end's own line within min_hops edges (at least its neighbour, which a join
+    // would only shorten the line to): a join there would close a small loop.
     frontier.assign(1, e);
     own_line[e] = e;
     detail::walk_rings(
-        frontier, next, min_hops,
+        frontier, next, std::max(min_hops, 1),
         [&](Index v) -> const std::vector<Index>& { return graph.neighbors(v); },
         [&](Index u) {
           if (own_line[u] == e) return false;
