@@ -333,6 +333,12 @@ TEST_CASE("degenerate: step 7's library-only settings at the ends of their range
       {"junction_line_tolerance", [](PolishParameters& p, bool high) { p.junction_line_tolerance = high ? 1000 : 0; }},
       {"end_join_factor", [](PolishParameters& p, bool high) { p.end_join_factor = high ? 1000 : 0; }},
       {"max_spike_angle_degrees", [](PolishParameters& p, bool high) { p.max_spike_angle_degrees = high ? 180 : 0; }},
+      // Item 8 with no hops excluded and the widest reach: ends near their own lines.
+      {"max_short_cycle_edges, end_join_factor 1000",
+       [](PolishParameters& p, bool high) {
+         p.max_short_cycle_edges = high ? 1000 : 0;
+         p.end_join_factor = 1000;
+       }},
   };
   for (const auto& [name, set] : settings)
     for (bool high : {false, true})

@@ -111,6 +111,50 @@ TEST_CASE("end to end: cube face loops closed on other samplings") {
   }
 }
 
+TEST_CASE("end to end: item 8 of step 7 joins ends, making no edge longer and no line farther") {
+  // Two clouds where ends are left beside other lines (counted when this was written: the
+  // bent tube 9 open ends without item 8, 6 with it; the noisy phone 6 and 4).
+  struct Cloud {
+    const char* name;
+    Shape shape;
+    double noise;
+  };
+  const std::vector<Cloud> clouds = {{"bent tube with rims", make_bent_tube_with_rims(), 0.0},
+                                     {"phone, 0.2% noise", make_phone(), 0.002}};
+  const auto segments_of = [](const LineMesh& lines) {
+    std::vector<LineSegment> segments;
+    for (auto e : lines.edges()) {
+      const auto h = lines.halfedge_handle(e, 0);
+      segments.push_back({lines.point(lines.from_vertex_handle(h)), lines.point(lines.to_vertex_handle(h))});
+    }
+    return segments;
+  };
+  const auto longest_edge = [](const LineMesh& lines) {
+    double longest = 0;
+    for (auto e : lines.edges()) longest = std::max(longest, double(lines.calc_edge_length(e)));
+    return longest;
+  };
+  for (const Cloud& c : clouds) {
+    INFO(c.name);
+    const std::vector<Vec3> cloud = sample_surface(c.shape.mesh, 4000, 7, c.noise);
+    const double tau = 2 * mean_spacing(c.shape.mesh, 4000);
+    Parameters without;
+    without.polish.end_join_factor = 0;
+    const Result a = extract_feature_lines(cloud, Parameters{});
+    const Result b = extract_feature_lines(cloud, without);
+    const std::vector<LineSegment> truth = sharp_segments(c.shape);
+    const Score with_join = score_lines(a.lines, truth, tau);
+    const Score without_join = score_lines(b.lines, truth, tau);
+    INFO("open ends " << with_join.open_ends << " with item 8, " << without_join.open_ends
+                      << " without");
+    CHECK(with_join.open_ends < without_join.open_ends);
+    // Every joining edge is at most as long as the end's own edge was.
+    CHECK(longest_edge(a.lines) <= longest_edge(b.lines));
+    // Nothing moved: every vertex is one of the run without item 8.
+    CHECK(max_vertex_distance(a.lines, segments_of(b.lines)) == 0);
+  }
+}
+
 TEST_CASE("end to end: cylinder, the two rims as two closed loops") {
   const Shape cylinder = make_cylinder();
   const Case c = sampled(cylinder.mesh, sharp_segments(cylinder));

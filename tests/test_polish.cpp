@@ -315,23 +315,27 @@ std::size_t end_count(const FeatureGraph& g) {
 
 }  // namespace
 
-TEST_CASE("join ends: a stem stopping short of a line joins it, nothing moves") {
+TEST_CASE("join ends: a stem stopping short of a line is joined to it, nothing moves") {
+  // The end (0,0.8) lies 0.8 from the line's vertex 5 at the origin, within its own edge's
+  // length (1.2 from (0,2)): the end is joined to it.
   const FeatureGraph g = line_and_stem(0.8);
   std::size_t joined = 0;
   const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12, &joined);
   CHECK(joined == 1);
-  CHECK_FALSE(r.has_vertex(14));
-  CHECK(r.has_edge(13, 5));  // the stem's last vertex (0,2) runs on into the line at (0,0)
+  CHECK(r.has_edge(14, 5));
   CHECK(r.degree(5) == 3);
   CHECK(end_count(r) == 3);  // the line's two ends and the stem's top
   CHECK(same_bits(r.positions(), g.positions()));
 }
 
 TEST_CASE("join ends: a stem that overshot the line is trimmed back to it") {
+  // The end (0,-0.4) lies past the line; the origin is nearer to the stem's vertex (0,2)
+  // than the end is: the end goes and (0,2) runs on into the origin.
   const FeatureGraph g = line_and_stem(-0.4);
   const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12);
   CHECK_FALSE(r.has_vertex(14));
   CHECK(r.has_edge(13, 5));
+  CHECK(end_count(r) == 3);
 }
 
 TEST_CASE("join ends: two ends of a broken line become one line") {
@@ -340,9 +344,8 @@ TEST_CASE("join ends: two ends of a broken line become one line") {
   put_line(positions, 5, 5, P(4.8, 0.1), P(1, 0));  // 0.81 from end 4
   const FeatureGraph g = make_graph(positions, concat(path_range(0, 4), path_range(5, 9)));
   const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12);
-  // End 4 (index order first) goes; 3 joins end 5, which is no end any more.
-  CHECK_FALSE(r.has_vertex(4));
-  CHECK(r.has_edge(3, 5));
+  // Of the two facing ends, 4 comes first: it is joined to 5, which is no end any more.
+  CHECK(r.has_edge(4, 5));
   CHECK(end_count(r) == 2);
   std::size_t components = 0;
   connected_components(r, &components);
@@ -355,28 +358,42 @@ TEST_CASE("join ends: an end far from other lines, or near its own line only, st
     const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12);
     CHECK(r.edges() == g.edges());
   }
+  SECTION("within the radius, but farther than the end's own edge is long") {
+    // The end (0,1.5) is 0.5 from its neighbour and 1.5 from the origin: a join would make
+    // an edge longer than any the length checks passed there.
+    const FeatureGraph g = line_and_stem(1.5);
+    const FeatureGraph r = join_ends_to_nearby_vertices(g, 2.0, 12);
+    CHECK(r.edges() == g.edges());
+  }
   SECTION("min_hops 0 still never joins an end to its own neighbour") {
     // A lone two-vertex line: the only vertex in reach is the end's neighbour.
     const FeatureGraph g = make_graph({P(0, 0), P(0.5, 0)}, path({0, 1}));
     CHECK(join_ends_to_nearby_vertices(g, 1.0, 0).edges() == g.edges());
   }
+  SECTION("min_hops 0 does not eat a straight line from its end") {
+    // Vertices two edges away are always left out (a join there would only remove the
+    // end, making the next vertex an end, and so on along the line).
+    std::vector<Vec3> positions(10);
+    put_line(positions, 0, 10, P(0, 0), P(1, 0));
+    const FeatureGraph g = make_graph(positions, path_range(0, 9));
+    CHECK(join_ends_to_nearby_vertices(g, 2.0, 0).edges() == g.edges());
+  }
   SECTION("radius 0 joins nothing") {
     const FeatureGraph g = line_and_stem(0.8);
     CHECK(join_ends_to_nearby_vertices(g, 0.0, 12).edges() == g.edges());
   }
-  SECTION("a hook whose end comes back beside its own line: a loop of 7 edges") {
+  SECTION("a hook whose end comes back beside its own line: a loop of 8 edges") {
     // 0 (0,0) .. 4 (4,0), up to 5 (4,1), back 6 (3,1.6), 7 (2,1.6), 8 (1,1): end 8 is 1.0
     // from 1, seven edges away along its line (end 0 is 1.41 from 8, beyond the radius).
     std::vector<Vec3> positions = {P(0, 0), P(1, 0), P(2, 0), P(3, 0),   P(4, 0),
                                    P(4, 1), P(3, 1.6), P(2, 1.6), P(1, 1)};
     const FeatureGraph g = make_graph(positions, path_range(0, 8));
-    // Closing it would make a cycle of 7 edges, within the short cycles' length.
+    // Closing it would make a cycle of 8 edges, within the short cycles' length.
     CHECK(join_ends_to_nearby_vertices(g, 1.2, 12).edges() == g.edges());
-    // With fewer hops excluded it closes: end 8 goes and 7 joins 1.
+    // With fewer hops excluded it closes: 8 is joined to 1 (within its own edge's 1.17).
     const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.2, 4);
-    CHECK_FALSE(r.has_vertex(8));
-    CHECK(r.has_edge(1, 7));
-    CHECK(r.has_vertex(0));
+    CHECK(r.has_edge(1, 8));
+    CHECK(end_count(r) == 1);  // 0 alone
   }
 }
 

@@ -230,7 +230,12 @@ FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int
   // Vertices and edges change below, never the positions.
   const std::vector<Vec3>& positions = graph.positions();
   // Vertices sorted by x: an end's candidates are in the slab |x - x_end| <= radius.
-  std::vector<Index> by_x = graph.vertices();
+  // (Non-finite positions are no candidates; the pipeline never makes them.)
+  std::vector<Index> by_x;
+  for (Index v : graph.vertices())
+    if (std::isfinite(positions[v][0]) && std::isfinite(positions[v][1]) &&
+        std::isfinite(positions[v][2]))
+      by_x.push_back(v);
   std::sort(by_x.begin(), by_x.end(), [&](Index a, Index b) {
     return std::make_pair(positions[a][0], a) < std::make_pair(positions[b][0], b);
   });
@@ -240,12 +245,13 @@ FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int
   for (Index e : graph.vertices()) {
     // An end joined earlier is gone; one joined to has degree 2 now.
     if (!graph.has_vertex(e) || graph.degree(e) != 1) continue;
-    // The end's own line within min_hops edges (at least its neighbour, which a join
-    // would only shorten the line to): a join there would close a small loop.
+    // The vertices within min_hops edges of the end (at least 2: its neighbour and the
+    // neighbour's, to which a join would only shorten the line): a join there would close
+    // a small loop.
     frontier.assign(1, e);
     own_line[e] = e;
     detail::walk_rings(
-        frontier, next, std::max(min_hops, 1),
+        frontier, next, std::max(min_hops, 2),
         [&](Index v) -> const std::vector<Index>& { return graph.neighbors(v); },
         [&](Index u) {
           if (own_line[u] == e) return false;
@@ -268,11 +274,21 @@ FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int
       }
     }
     if (target == kNone) continue;
-    // The end goes and its line runs on into the target: nothing moves, and an end that
-    // overshot the other line is trimmed back to it.
+    // Nothing moves, and no new edge is longer than the end's own edge, which passed the
+    // checks before (empty_space.h): where the target is no farther from the end's
+    // neighbour than the end, the end goes and its line runs on into the target (an end
+    // beside the other line, or one that overshot it, is trimmed back to it); where it is
+    // within that length of the end, the end is joined to it; else the end stays open.
     const Index n = graph.neighbors(e)[0];
-    graph.remove_vertex(e);
-    if (!graph.has_edge(n, target)) graph.add_edge(n, target);
+    const double end_edge = (positions[e] - positions[n]).norm();
+    if ((positions[target] - positions[n]).norm() <= end_edge) {
+      graph.remove_vertex(e);
+      graph.add_edge(n, target);
+    } else if ((positions[target] - positions[e]).norm() <= end_edge) {
+      graph.add_edge(e, target);
+    } else {
+      continue;
+    }
     if (joined) ++*joined;
   }
   return graph;
@@ -378,11 +394,16 @@ FeatureGraph polish(FeatureGraph graph, const PolishContext& context,
     last.remove_beyond = 2 * parameters.max_edge_spacings;
     if (cut_long_edges(last) > 0) graph = clean_up(std::move(graph), cleaning);
   }
-  // The ends left beside another line (or end) after the splits join it. Only cycles
-  // longer than the short ones break_short_cycles breaks are closed this way.
-  graph = join_ends_to_nearby_vertices(std::move(graph),
-                                       parameters.end_join_factor * median_edge_length(graph),
-                                       parameters.max_short_cycle_edges);
+  {
+    // Item 8: the ends left beside another line (or end) after the splits join it. Only
+    // cycles longer than the short ones break_short_cycles breaks are closed this way; a
+    // line that joins another may leave a short branch, which step 6 prunes.
+    std::size_t joined = 0;
+    graph = join_ends_to_nearby_vertices(
+        std::move(graph), parameters.end_join_factor * median_edge_length(graph),
+        parameters.max_short_cycle_edges, &joined);
+    if (joined > 0) graph = clean_up(std::move(graph), cleaning);
+  }
   // Ours (issue 12): the border of the scanned region is no crease.
   if (parameters.drop_border_lines) {
     if (context.border == nullptr)
