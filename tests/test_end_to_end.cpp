@@ -4,6 +4,7 @@
 // make a run pass: they are what the program promises.
 #include "featurelines/io.h"
 #include "featurelines/pipeline.h"
+#include "featurelines/prune_branches.h"
 #include "featurelines/tools/evaluation.h"
 #include "featurelines/tools/sampling.h"
 #include "featurelines/tools/shapes.h"
@@ -15,9 +16,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -121,14 +124,6 @@ TEST_CASE("end to end: item 8 of step 7 joins ends, making no edge longer and no
   };
   const std::vector<Cloud> clouds = {{"bent tube with rims", make_bent_tube_with_rims(), 0.0},
                                      {"phone, 0.2% noise", make_phone(), 0.002}};
-  const auto segments_of = [](const LineMesh& lines) {
-    std::vector<LineSegment> segments;
-    for (auto e : lines.edges()) {
-      const auto h = lines.halfedge_handle(e, 0);
-      segments.push_back({lines.point(lines.from_vertex_handle(h)), lines.point(lines.to_vertex_handle(h))});
-    }
-    return segments;
-  };
   const auto longest_edge = [](const LineMesh& lines) {
     double longest = 0;
     for (auto e : lines.edges()) longest = std::max(longest, double(lines.calc_edge_length(e)));
@@ -151,7 +146,26 @@ TEST_CASE("end to end: item 8 of step 7 joins ends, making no edge longer and no
     // Every joining edge is at most as long as the end's own edge was.
     CHECK(longest_edge(a.lines) <= longest_edge(b.lines));
     // Nothing moved: every vertex is one of the run without item 8.
-    CHECK(max_vertex_distance(a.lines, segments_of(b.lines)) == 0);
+    std::set<std::array<float, 3>> before;
+    for (auto v : b.lines.vertices()) {
+      const auto p = b.lines.point(v);
+      before.insert({p[0], p[1], p[2]});
+    }
+    bool moved = false;
+    for (auto v : a.lines.vertices()) {
+      const auto p = a.lines.point(v);
+      moved = moved || before.count({p[0], p[1], p[2]}) == 0;
+    }
+    CHECK_FALSE(moved);
+    // Step 6 ran after the joins: no branch shorter than LONG_BRANCH is left.
+    FeatureGraph graph(a.lines.n_vertices());
+    for (auto e : a.lines.edges()) {
+      const auto h = a.lines.halfedge_handle(e, 0);
+      graph.add_edge(Index(a.lines.from_vertex_handle(h).idx()),
+                     Index(a.lines.to_vertex_handle(h).idx()));
+    }
+    CHECK(prune_short_branches(graph, Parameters{}.graph.long_branch).edge_count() ==
+          graph.edge_count());
   }
 }
 

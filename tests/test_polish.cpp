@@ -382,6 +382,26 @@ TEST_CASE("join ends: an end far from other lines, or near its own line only, st
     const FeatureGraph g = line_and_stem(0.8);
     CHECK(join_ends_to_nearby_vertices(g, 0.0, 12).edges() == g.edges());
   }
+  SECTION("a non-finite vertex is no target") {
+    // The line's vertex at the origin, 0.8 from the end, is NaN; the others are 1.28 away.
+    FeatureGraph g = line_and_stem(0.8);
+    g.set_position(5, P(std::nan(""), 0));
+    std::size_t joined = 1;
+    CHECK(join_ends_to_nearby_vertices(g, 1.0, 12, &joined).edges() == g.edges());
+    CHECK(joined == 0);
+  }
+  SECTION("a vertex that becomes an end by a join is not joined on") {
+    // End 0 (0,0.8) on 0-1 is joined to the isolated vertex 2 at the origin, which then
+    // ends a line, 0.5 from the middle of the line 6-3-7 at y = -0.5; joins do not chain.
+    const std::vector<Vec3> positions = {P(0, 0.8), P(0, 2), P(0, 0),  P(0, -0.5),
+                                         P(0, -9),  P(0, -9), P(-1, -0.5), P(1, -0.5)};
+    FeatureGraph g = make_graph(positions, concat(path({0, 1}), path({6, 3, 7})), {2});
+    std::size_t joined = 0;
+    const FeatureGraph r = join_ends_to_nearby_vertices(g, 1.0, 12, &joined);
+    CHECK(joined == 1);
+    CHECK(r.has_edge(0, 2));
+    CHECK(r.degree(2) == 1);
+  }
   SECTION("a hook whose end comes back beside its own line: a loop of 8 edges") {
     // 0 (0,0) .. 4 (4,0), up to 5 (4,1), back 6 (3,1.6), 7 (2,1.6), 8 (1,1): end 8 is 1.0
     // from 1, seven edges away along its line (end 0 is 1.41 from 8, beyond the radius).

@@ -54,8 +54,9 @@ struct PolishParameters {
   /// creases of clean samples; bent or noisy chains leave their junction where it is).
   double junction_line_tolerance = 0.1;
   /// Item 8, after the last split of long edges: an end within this factor times the
-  /// median edge of a vertex more than max_short_cycle_edges edges away in the graph is
-  /// joined to it (join_ends_to_nearby_vertices), then step 6 runs again. 0 = never.
+  /// median edge of a vertex more than max(max_short_cycle_edges, 2) edges away in the
+  /// graph is joined to it where no new edge is longer than the end's own
+  /// (join_ends_to_nearby_vertices), then step 6 runs again. 0 = never.
   double end_join_factor = 1.5;
   /// Item 6: a degree-2 vertex near a junction whose two edges meet at less than this angle
   /// (degrees) is a spike and goes.
@@ -129,15 +130,16 @@ FeatureGraph slide_junctions_to_corners(FeatureGraph graph);
 FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
                                         double line_tolerance, std::size_t* moved = nullptr);
 
-/// Ours: joins the line ends left open to the vertex beside them. For each end (degree 1,
-/// in index order) the nearest vertex within `radius` that is more than `min_hops` edges
-/// (at least 2) away in the graph is its target. No vertex moves, and no new edge is longer
-/// than the end's own edge, which the length checks passed before: if the target is no
-/// farther from the end's neighbour than the end is, the end is removed and its neighbour
-/// joined to the target (an end vertex beside the other line, or past it, is trimmed back
-/// to it); else, if the target lies within that length of the end, the end is joined to
-/// it; else the end stays open. Non-finite positions are never targets. `joined`, if
-/// given, receives how many ends were joined.
+/// Ours: joins the line ends left open to the vertex beside them. For each end (degree 1
+/// on entry, in index order) the nearest vertex within `radius` that is more than
+/// `min_hops` edges (at least 2) away in the graph is its target. No vertex moves, and no
+/// new edge is longer than the end's own edge (which the length checks passed; a bound on
+/// the new edges, not the checks themselves): if the target is no farther from the end's
+/// neighbour than the end is, the end is removed and its neighbour joined to the target
+/// (an end vertex beside the other line, or past it, is trimmed back to it); else, if the
+/// target lies within that length of the end, the end is joined to it; else the end stays
+/// open. Non-finite positions are never targets. `joined`, if given, receives how many
+/// ends were joined.
 FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int min_hops,
                                           std::size_t* joined = nullptr);
 

@@ -242,8 +242,13 @@ FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int
   constexpr Index kNone = ~Index(0);
   std::vector<Index> own_line(graph.slot_count(), kNone), frontier, next;
   const double r2 = radius * radius;
-  for (Index e : graph.vertices()) {
-    // An end joined earlier is gone; one joined to has degree 2 now.
+  // The ends as they are: a vertex that becomes an end here (an isolated target) is not
+  // taken on, so joins never chain.
+  std::vector<Index> ends;
+  for (Index v : graph.vertices())
+    if (graph.degree(v) == 1) ends.push_back(v);
+  for (Index e : ends) {
+    // An end removed by a join is gone; one joined to is no end any more.
     if (!graph.has_vertex(e) || graph.degree(e) != 1) continue;
     // The vertices within min_hops edges of the end (at least 2: its neighbour and the
     // neighbour's, to which a join would only shorten the line): a join there would close
@@ -274,11 +279,12 @@ FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int
       }
     }
     if (target == kNone) continue;
-    // Nothing moves, and no new edge is longer than the end's own edge, which passed the
-    // checks before (empty_space.h): where the target is no farther from the end's
-    // neighbour than the end, the end goes and its line runs on into the target (an end
-    // beside the other line, or one that overshot it, is trimmed back to it); where it is
-    // within that length of the end, the end is joined to it; else the end stays open.
+    // Nothing moves, and no new edge is longer than the end's own edge (which the length
+    // checks of empty_space.h passed at the end's spacing; a bound, not their test):
+    // where the target is no farther from the end's neighbour than the end, the end goes
+    // and its line runs on into the target (an end beside the other line, or one that
+    // overshot it, is trimmed back to it); where it is within that length of the end, the
+    // end is joined to it; else the end stays open.
     const Index n = graph.neighbors(e)[0];
     const double end_edge = (positions[e] - positions[n]).norm();
     if ((positions[target] - positions[n]).norm() <= end_edge) {
