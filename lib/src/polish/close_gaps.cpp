@@ -3,6 +3,8 @@
 
 #include "featurelines/errors.h"
 
+#include "graph_walks.h"
+
 #include "internal/geometry.h"
 #include "internal/rings.h"
 
@@ -40,31 +42,13 @@ double angle_between(const Vec3& u, const Vec3& v) {
 Vec3 end_direction(const FeatureGraph& g, const std::vector<Vec3>& pos, Index p, int edges) {
   Index previous = p, current = g.neighbors(p)[0];
   for (int i = 1; i < edges && g.degree(current) == 2; ++i) {
-    const auto& nb = g.neighbors(current);
-    const Index next = nb[0] == previous ? nb[1] : nb[0];
+    const Index next = detail::next_along_chain(g, previous, current);
     previous = current;
     current = next;
   }
   Vec3 d = pos[p] - pos[current];
   const float n = d.norm();
   return n > 0 ? d / n : Vec3(0, 0, 0);
-}
-
-// Vertices at most `hops` edges from `p` (their own line near the end): never partners,
-// or a line would be closed onto itself into a tiny loop.
-void mark_near(const FeatureGraph& g, Index p, int hops, std::vector<Index>& mark,
-               Index stamp, std::vector<Index>& frontier) {
-  frontier.assign(1, p);
-  mark[p] = stamp;
-  std::vector<Index> next;
-  detail::walk_rings(
-      frontier, next, hops, [&g](Index v) -> const std::vector<Index>& { return g.neighbors(v); },
-      [&](Index u) {
-        if (mark[u] == stamp) return false;
-        mark[u] = stamp;
-        return true;
-      },
-      [](Index) {});
 }
 
 // Distance from x to the segment [a, b].
@@ -95,18 +79,17 @@ std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int max_tail,
   // Within max_tail edges of an end (breadth first from all ends at once).
   std::vector<char> near_end(graph.slot_count(), 0);
   {
-    std::vector<Index> ring = ends, next_ring;
+    std::vector<Index> frontier = ends, next;
     for (Index p : ends) near_end[p] = 1;
-    for (int hop = 1; hop <= max_tail && !ring.empty(); ++hop) {
-      next_ring.clear();
-      for (Index v : ring)
-        for (Index w : graph.neighbors(v))
-          if (!near_end[w]) {
-            near_end[w] = 1;
-            next_ring.push_back(w);
-          }
-      ring.swap(next_ring);
-    }
+    detail::walk_rings(
+        frontier, next, max_tail,
+        [&graph](Index v) -> const std::vector<Index>& { return graph.neighbors(v); },
+        [&](Index u) {
+          if (near_end[u]) return false;
+          near_end[u] = 1;
+          return true;
+        },
+        [](Index) {});
   }
   // The edges sorted by their smaller x; a vertex's candidates start within the longest
   // edge's reach of it.
@@ -126,7 +109,7 @@ std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int max_tail,
     return std::tie(u.min_x, u.a, u.b) < std::tie(v.min_x, v.a, v.b);
   });
   const double min_cos = std::cos(detail::radians(45.0));
-  std::vector<Index> mark(graph.slot_count(), kNone), frontier;
+  std::vector<Index> mark(graph.slot_count(), kNone), frontier, scratch;
   // Whether v, whose own line runs on along `along`, lies along a line other than p's.
   const auto along_other_line = [&](Index v, const Vec3& along, Index p) {
     const Vec3& x = positions[v];
@@ -145,7 +128,7 @@ std::size_t cut_doubled_tails(FeatureGraph& graph, double radius, int max_tail,
   // Decided on the graph as it is, then cut: the result does not depend on the ends' order.
   std::vector<Index> cut, tail;
   for (Index p : ends) {
-    mark_near(graph, p, exclusion_hops, mark, p, frontier);
+    detail::mark_within_edges(graph, p, exclusion_hops, mark, p, frontier, scratch);
     Index previous = kNone, current = p;
     tail.clear();
     for (;;) {
@@ -206,13 +189,13 @@ FeatureGraph close_gaps(FeatureGraph graph, const GapClosingParameters& paramete
   for (Index p : ends)
     direction[p] = end_direction(graph, positions, p, parameters.direction_edges);
 
-  std::vector<Index> mark(graph.slot_count(), kNone), frontier;
+  std::vector<Index> mark(graph.slot_count(), kNone), frontier, scratch;
 
   // Phase 1: pairs of ends, facing each other (direct) or with meeting rays (corner).
   std::vector<Candidate> candidates;
   for (std::size_t i = 0; i < ends.size(); ++i) {
     const Index p = ends[i];
-    mark_near(graph, p, exclusion_hops, mark, p, frontier);
+    detail::mark_within_edges(graph, p, exclusion_hops, mark, p, frontier, scratch);
     const Vec3 &dp = direction[p], &xp = positions[p];
     for (std::size_t j = i + 1; j < ends.size(); ++j) {
       const Index q = ends[j];
@@ -276,7 +259,7 @@ FeatureGraph close_gaps(FeatureGraph graph, const GapClosingParameters& paramete
   candidates.clear();
   for (Index p : ends) {
     if (graph.degree(p) != 1) continue;
-    mark_near(graph, p, exclusion_hops, mark, p, frontier);
+    detail::mark_within_edges(graph, p, exclusion_hops, mark, p, frontier, scratch);
     const Vec3 &dp = direction[p], &xp = positions[p];
     auto first = std::lower_bound(line_vertices.begin(), line_vertices.end(), xp[0] - max_gap,
                                   [&](Index v, double x) { return positions[v][0] < x; });

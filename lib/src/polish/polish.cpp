@@ -6,6 +6,8 @@
 #include "featurelines/empty_space.h"
 #include "featurelines/refine_vertices.h"
 
+#include "graph_walks.h"
+
 #include "internal/geometry.h"
 #include "internal/local_pca.h"
 #include "internal/rings.h"
@@ -183,8 +185,7 @@ FeatureGraph place_junctions_at_corners(FeatureGraph graph, double max_shift,
       for (int step = 1; step <= kChainVertices && current != j; ++step) {
         if (step >= 2) chain.push_back(vec(current));
         if (graph.degree(current) != 2) break;
-        const auto& nb = graph.neighbors(current);
-        const Index next = nb[0] == previous ? nb[1] : nb[0];
+        const Index next = detail::next_along_chain(graph, previous, current);
         previous = current;
         current = next;
       }
@@ -253,17 +254,7 @@ FeatureGraph join_ends_to_nearby_vertices(FeatureGraph graph, double radius, int
     // The vertices within min_hops edges of the end (at least 2: its neighbour and the
     // neighbour's, to which a join would only shorten the line): a join there would close
     // a small loop.
-    frontier.assign(1, e);
-    own_line[e] = e;
-    detail::walk_rings(
-        frontier, next, std::max(min_hops, 2),
-        [&](Index v) -> const std::vector<Index>& { return graph.neighbors(v); },
-        [&](Index u) {
-          if (own_line[u] == e) return false;
-          own_line[u] = e;
-          return true;
-        },
-        [](Index) {});
+    detail::mark_within_edges(graph, e, std::max(min_hops, 2), own_line, e, frontier, next);
     const Vec3& x = positions[e];
     Index target = kNone;
     double nearest = r2;
